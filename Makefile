@@ -1,0 +1,48 @@
+# fr-lio: top-level commands. `make demo` and `make test` do all set-up themselves.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+CMAKE := cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(CMAKE_FLAGS)
+
+.PHONY: setup configure build test test-slow bench demo tsan fuzz-smoke format clean
+
+setup:
+	@bash scripts/setup.sh
+
+configure: setup
+	@$(CMAKE) > $(BUILD_DIR).configure.log 2>&1 || (cat $(BUILD_DIR).configure.log; exit 1)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The default suite: everything except tests labelled `slow` (soaks, long fuzzing).
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+# Slow suites, runnable by name: `make test-slow` or `ctest -R <name>` in build/.
+test-slow: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L slow
+
+bench: build
+	bash scripts/run_benchmarks.sh $(BUILD_DIR)
+
+demo: build
+	bash scripts/demo.sh $(BUILD_DIR)
+
+# Runtime tests under ThreadSanitizer.
+tsan: setup
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRLIO_SANITIZER=thread -DFRLIO_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3 > build-tsan.configure.log 2>&1 || (cat build-tsan.configure.log; exit 1)
+	cmake --build build-tsan -j $(JOBS) --target frlio_runtime_tests frlio_flight_tests
+	cd build-tsan && ctest --output-on-failure -R 'runtime|flight'
+
+# Short libFuzzer runs of every parser (clang from Debian).
+fuzz-smoke: setup
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRLIO_FUZZ=ON -DFRLIO_BUILD_BENCH=OFF -DFRLIO_WITH_DDS=OFF -DPython3_EXECUTABLE=/usr/bin/python3 > build-fuzz.configure.log 2>&1 || (cat build-fuzz.configure.log; exit 1)
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_targets
+	bash scripts/fuzz_smoke.sh build-fuzz
+
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD_DIR) build-tsan build-fuzz

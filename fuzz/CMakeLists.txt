@@ -1,0 +1,1 @@
+# libFuzzer targets, one per parser (see frlio_add_fuzzer).
