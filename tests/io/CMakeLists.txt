@@ -1,1 +1,4 @@
-# Tests of frlio_io.
+# Tests of the io libraries, one folder per library.
+foreach(part codec mcap bag config)
+  add_subdirectory(${part})
+endforeach()

@@ -1,0 +1,57 @@
+// Parameters of the estimator core (FAST-LIO2 keys in comments); the YAML loader fills them.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace frlio::core {
+
+/// How raw accelerometer values are scaled to m/s² (decided once at init, shared by every user).
+enum class AccelerationUnit { kAuto, kG, kMetersPerSecond2 };
+
+/// IMU noise, per-sample variances as FAST-LIO defines them (mapping.acc_cov, ...).
+struct ImuNoiseParams {
+  double acc_cov = 0.1;     ///< mapping.acc_cov
+  double gyr_cov = 0.1;     ///< mapping.gyr_cov
+  double b_acc_cov = 1e-4;  ///< mapping.b_acc_cov
+  double b_gyr_cov = 1e-4;  ///< mapping.b_gyr_cov
+};
+
+/// LiDAR pose in the IMU frame: p_i = R_i_l p_l + t_i_l (Mid-360 defaults).
+struct ExtrinsicParams {
+  Eigen::Vector3d t_i_l_m{-0.011, -0.02329, 0.04412};     ///< mapping.extrinsic_T
+  Eigen::Matrix3d R_i_l = Eigen::Matrix3d::Identity();   ///< mapping.extrinsic_R (row-major in YAML)
+  bool estimate_online = false;                          ///< mapping.extrinsic_est_en
+};
+
+/// Static initialisation (ours: FAST-LIO has no motion check and no levelling).
+struct InitParams {
+  double duration_s = 1.0;                ///< static window collected before init
+  int min_samples = 100;                  ///< at least this many IMU samples
+  double max_gyro_std_rad_s = 0.05;       ///< above: "moving during init", refused and reported
+  double max_acc_std_ratio = 0.05;        ///< acc-norm std / mean above: moving
+  bool gravity_align = true;              ///< level the world frame (z up), as PX4 expects
+  AccelerationUnit acc_unit = AccelerationUnit::kAuto;
+  double gravity_m_s2 = 9.80665;          ///< magnitude the S2 gravity is held at
+};
+
+/// The iterated update, registration and map (mapping.* and FAST-LIO internals made explicit).
+struct EstimatorParams {
+  ImuNoiseParams imu_noise;
+  ExtrinsicParams extrinsic;
+  InitParams init;
+  int max_iteration = 3;                  ///< mapping.max_iteration (passes = max_iteration + 1)
+  double filter_size_surf_m = 0.5;        ///< mapping.filter_size_surf (scan voxel)
+  double filter_size_map_m = 0.5;         ///< mapping.filter_size_map (map voxel)
+  double det_range_m = 40.0;              ///< mapping.det_range
+  double cube_side_length_m = 200.0;      ///< mapping.cube_side_length (must be > 3 det_range)
+  double laser_point_cov = 0.001;         ///< measurement variance, m²
+  int num_neighbors = 5;                  ///< plane fit neighbours
+  double max_neighbor_sq_dist_m2 = 5.0;   ///< 5th neighbour farther: no plane
+  double plane_threshold_m = 0.1;         ///< neighbour off the plane: no plane
+  double convergence_eps = 0.001;         ///< per-component increment bound
+  double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
+};
+
+}  // namespace frlio::core
