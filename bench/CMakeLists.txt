@@ -1,8 +1,10 @@
-# Benchmarks, one folder per module (Google Benchmark programs and bench CLIs).
-foreach(module core map io sim eval flight dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    if(NOT module STREQUAL "dds" OR FRLIO_WITH_DDS)
-      add_subdirectory(${module})
+# Benchmarks: every bench/<name>/ folder with a CMakeLists.txt (Google Benchmark programs, bench CLIs).
+file(GLOB _bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS _bench_dirs)
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    if(NOT name MATCHES "^dds" OR FRLIO_WITH_DDS)
+      add_subdirectory(${name})
     endif()
   endif()
 endforeach()

@@ -1,1 +1,2 @@
-# Tests of frlio_core.
+# Tests of frlio_core; input/ holds the tests of frlio_core_input. Keep the add_subdirectory line.
+add_subdirectory(input)

@@ -1,4 +1,4 @@
 # Tests of the io libraries, one folder per library.
-foreach(part codec mcap bag config)
+foreach(part files codec mcap bag config)
   add_subdirectory(${part})
 endforeach()
