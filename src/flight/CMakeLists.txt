@@ -1,3 +1,4 @@
-# frlio_flight: owned by the flight module (placeholder until it lands)
-add_library(frlio_flight INTERFACE)
-target_include_directories(frlio_flight INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_flight: IMU-rate forward propagation, output filtering and health (needs frlio_core only).
+frlio_add_library(frlio_flight
+  SOURCES forward_propagator.cpp output_filter.cpp
+  PUBLIC_DEPS frlio_core Eigen3::Eigen)

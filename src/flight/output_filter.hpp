@@ -1,0 +1,29 @@
+// Low-noise output: EMA on body linear/angular velocity (after rotation to body frame) and SLERP on
+// orientation (the paper's §5), optionally with a prediction step so the pose filter has no lag.
+#pragma once
+
+#include "flight/flight_output.hpp"
+#include "flight/flight_params.hpp"
+
+namespace frlio::flight {
+
+class OutputFilter {
+ public:
+  OutputFilter(double alpha, PoseFilterMode mode) : alpha_(alpha), mode_(mode) {}
+
+  /// Reads the *_raw fields of `out` and writes the filtered p_w_i, q_w_i, v_i, omega_i.
+  /// dt_s is the time since the previous call (ignored on the first call after reset()).
+  void apply(FlightOutput& out, double dt_s);
+  void reset() { initialised_ = false; }
+
+ private:
+  double alpha_;
+  PoseFilterMode mode_;
+  bool initialised_ = false;
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_i_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_i_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace frlio::flight

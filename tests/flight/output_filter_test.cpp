@@ -1,0 +1,98 @@
+// OutputFilter and the EMA cutoff formula.
+#include "flight/output_filter.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace frlio::flight {
+namespace {
+
+TEST(EmaCutoff, MatchesThePaperAt200Hz) {
+  // f_c = 200 / (2π) · ln(1 / 0.95) = 31.831 · 0.0512933 = 1.63271 Hz (paper: ≈ 1.6 Hz).
+  EXPECT_NEAR(ema_cutoff_hz(0.05, 200.0), 1.63271, 1e-4);
+  EXPECT_TRUE(std::isinf(ema_cutoff_hz(1.0, 200.0)));
+  EXPECT_NEAR(ema_cutoff_hz(0.1, 200.0), 200.0 / (2 * M_PI) * std::log(1.0 / 0.9), 1e-12);
+}
+
+TEST(OutputFilter, EmaStepResponseIsGeometric) {
+  OutputFilter filter(0.05, PoseFilterMode::kPaper);
+  FlightOutput out;
+  filter.apply(out, 0.005);  // initialises on zero
+  out.v_i_raw = Eigen::Vector3d(1.0, -2.0, 0.5);
+  for (int n = 1; n <= 40; ++n) {
+    filter.apply(out, 0.005);
+    const double expected = 1.0 - std::pow(0.95, n);
+    EXPECT_NEAR(out.v_i.x(), expected, 1e-12);
+    EXPECT_NEAR(out.v_i.y(), -2.0 * expected, 1e-12);
+    EXPECT_NEAR(out.v_i.z(), 0.5 * expected, 1e-12);
+  }
+}
+
+TEST(OutputFilter, AlphaOnePassesThrough) {
+  for (PoseFilterMode mode : {PoseFilterMode::kPaper, PoseFilterMode::kPredictive}) {
+    OutputFilter filter(1.0, mode);
+    FlightOutput out;
+    for (int k = 0; k < 10; ++k) {
+      out.p_w_i_raw = Eigen::Vector3d(k, 2.0 * k, -k);
+      out.q_w_i_raw = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()));
+      out.v_i_raw = Eigen::Vector3d(0.3 * k, 0, 1);
+      out.omega_i_raw = Eigen::Vector3d(0, 0.2 * k, 0);
+      filter.apply(out, 0.005);
+      EXPECT_NEAR((out.p_w_i - out.p_w_i_raw).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(out.q_w_i.angularDistance(out.q_w_i_raw), 0.0, 1e-9);
+      EXPECT_NEAR((out.v_i - out.v_i_raw).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((out.omega_i - out.omega_i_raw).norm(), 0.0, 1e-12);
+    }
+  }
+}
+
+TEST(OutputFilter, SlerpOrientationConvergesGeometrically) {
+  OutputFilter filter(0.1, PoseFilterMode::kPaper);
+  FlightOutput out;
+  filter.apply(out, 0.005);
+  out.q_w_i_raw = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()));
+  for (int n = 1; n <= 20; ++n) {
+    filter.apply(out, 0.005);
+    // SLERP by α of the remaining angle each step: remaining = 0.5 · 0.9^n.
+    EXPECT_NEAR(out.q_w_i.angularDistance(out.q_w_i_raw), 0.5 * std::pow(0.9, n), 1e-9);
+  }
+}
+
+TEST(OutputFilter, PredictiveModeHasNoLagInSteadyMotion) {
+  // Constant body velocity and yaw rate, exactly consistent raw poses: the predictive filter
+  // tracks them with no lag, the paper's SLERP lags.
+  OutputFilter predictive(0.05, PoseFilterMode::kPredictive);
+  OutputFilter paper(0.05, PoseFilterMode::kPaper);
+  const double dt = 0.005, yaw_rate = 0.5;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double max_err_pred = 0, final_lag_paper = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double yaw = yaw_rate * k * dt;
+    FlightOutput out;
+    out.q_w_i_raw = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    out.v_i_raw = Eigen::Vector3d(1.0, 0, 0);
+    out.omega_i_raw = Eigen::Vector3d(0, 0, yaw_rate);
+    if (k > 0) {
+      // Exact circular motion increment for body velocity (1,0,0) at yaw rate ω.
+      const double y0 = yaw_rate * (k - 1) * dt;
+      p += Eigen::Vector3d(std::sin(yaw) - std::sin(y0), std::cos(y0) - std::cos(yaw), 0) /
+           yaw_rate;
+    }
+    out.p_w_i_raw = p;
+    FlightOutput out_paper = out;
+    predictive.apply(out, dt);
+    paper.apply(out_paper, dt);
+    if (k > 0) {
+      max_err_pred = std::max(max_err_pred, (out.p_w_i - out.p_w_i_raw).norm());
+      max_err_pred = std::max(max_err_pred, out.q_w_i.angularDistance(out.q_w_i_raw));
+    }
+    final_lag_paper = out_paper.q_w_i.angularDistance(out_paper.q_w_i_raw);
+  }
+  EXPECT_LT(max_err_pred, 1e-4);
+  // The paper's filter lags by ≈ (1−α)/α samples of rotation: 19 · 0.5 · 0.005 ≈ 0.0475 rad.
+  EXPECT_NEAR(final_lag_paper, 19 * yaw_rate * dt, 2e-3);
+}
+
+}  // namespace
+}  // namespace frlio::flight
