@@ -115,8 +115,9 @@ void ForwardPropagator::reintegrate_from_anchor() {
 }
 
 void ForwardPropagator::step_integrated(const core::ImuSample& prev, const core::ImuSample& cur) {
-  const int64_t from_ns = std::max(prev.t_ns, current_.t_ns);
-  const double dt_s = (cur.t_ns - from_ns) * kNsToS;
+  // From the propagated state's time: normally prev.t_ns <= current_.t_ns; after a gap (no
+  // sample between the anchor and `prev`) the midpoint input is held over the whole interval.
+  const double dt_s = (cur.t_ns - current_.t_ns) * kNsToS;
   if (dt_s <= 0.0) return;
   const core::ImuInput u = core::midpoint_input(prev, cur, normaliser_);
   core::propagate_with_covariance(current_, current_P_, u, dt_s, noise_);
@@ -150,7 +151,7 @@ std::optional<FlightOutput> ForwardPropagator::on_imu(const core::ImuSample& sam
   core::NavState x;
   core::StateMatrix P;
   if (params_.mode == PropagationMode::kIntegrated) {
-    if (prev) step_integrated(*prev, sample);
+    step_integrated(prev ? *prev : sample, sample);  // no earlier sample: hold this one
     x = current_;
     P = current_P_;
     if (age_s > params_.chain_after_s) {
