@@ -15,5 +15,5 @@ while IFS= read -r bin; do
   else
     "$bin" | tee "$out/$name.txt"
   fi
-done < <(find "$build/bench" -type f -perm -u+x -name 'bench_*' | sort)
+done < <(find "$build/bench" -type f -perm -u+x -not -path '*CMakeFiles*' | sort)
 [ "$found" = 1 ] || { echo "bench: no benchmark programs found under $build/bench"; exit 1; }

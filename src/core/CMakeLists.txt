@@ -2,6 +2,18 @@
 # preprocessing (frlio_core_input). Keep the add_subdirectory line below.
 add_subdirectory(input)
 
-add_library(frlio_core INTERFACE)
-target_include_directories(frlio_core INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(frlio_core INTERFACE Eigen3::Eigen)
+frlio_add_library(frlio_core
+  SOURCES
+    estimator_params.cpp
+    so3.cpp
+    s2.cpp
+    nav_state.cpp
+    imu_model.cpp
+    imu_init.cpp
+    scan_trajectory.cpp
+    voxel_filter.cpp
+    point_to_plane.cpp
+    iterated_update.cpp
+    scan_registration.cpp
+    estimator.cpp
+  PUBLIC_DEPS Eigen3::Eigen frlio_map)

@@ -1,7 +1,9 @@
 // Parameters of the estimator core (FAST-LIO2 keys in comments); the YAML loader fills them.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -16,6 +18,10 @@ struct ImuNoiseParams {
   double gyr_cov = 0.1;     ///< mapping.gyr_cov
   double b_acc_cov = 1e-4;  ///< mapping.b_acc_cov
   double b_gyr_cov = 1e-4;  ///< mapping.b_gyr_cov
+  /// false (FAST-LIO): the covs are per-sample variances and Δt sits inside F_w, so the added
+  /// covariance per step is cov·Δt² (IMU-rate dependent). true: the covs are continuous white-
+  /// noise densities (units²/Hz) and the step adds cov·Δt (rate independent). See docs/estimator.md.
+  bool continuous_time = false;
 };
 
 /// LiDAR pose in the IMU frame: p_i = R_i_l p_l + t_i_l (Mid-360 defaults).
@@ -30,10 +36,25 @@ struct InitParams {
   double duration_s = 1.0;                ///< static window collected before init
   int min_samples = 100;                  ///< at least this many IMU samples
   double max_gyro_std_rad_s = 0.05;       ///< above: "moving during init", refused and reported
-  double max_acc_std_ratio = 0.05;        ///< acc-norm std / mean above: moving
+  double max_acc_std_ratio = 0.05;        ///< acc std (vector, ≥ norm std) / mean norm above: moving
+  double max_gyro_bias_rad_s = 0.1;       ///< |mean gyro| above: rotating, not a bias
   bool gravity_align = true;              ///< level the world frame (z up), as PX4 expects
   AccelerationUnit acc_unit = AccelerationUnit::kAuto;
   double gravity_m_s2 = 9.80665;          ///< magnitude the S2 gravity is held at
+  /// FAST-LIO's 9.81/|ā| rescale (absorbs acc scale error); false: pure unit factor (1 or g).
+  bool rescale_acc_to_gravity = true;
+};
+
+/// Initial error-state standard deviations (FAST-LIO's init_P, as variances in its code).
+struct InitialCovarianceParams {
+  double pos_var = 1.0;
+  double rot_var = 1.0;
+  double R_i_l_var = 1e-5;
+  double t_i_l_var = 1e-5;
+  double vel_var = 1.0;
+  double b_g_var = 1e-4;
+  double b_a_var = 1e-3;
+  double grav_var = 1e-5;
 };
 
 /// The iterated update, registration and map (mapping.* and FAST-LIO internals made explicit).
@@ -45,13 +66,28 @@ struct EstimatorParams {
   double filter_size_surf_m = 0.5;        ///< mapping.filter_size_surf (scan voxel)
   double filter_size_map_m = 0.5;         ///< mapping.filter_size_map (map voxel)
   double det_range_m = 40.0;              ///< mapping.det_range
-  double cube_side_length_m = 200.0;      ///< mapping.cube_side_length (must be > 3 det_range)
+  double cube_side_length_m = 200.0;      ///< mapping.cube_side_length (must be > 3 det_range; the
+                                          ///< cube moves within 1.5 det_range of a face)
   double laser_point_cov = 0.001;         ///< measurement variance, m²
   int num_neighbors = 5;                  ///< plane fit neighbours
   double max_neighbor_sq_dist_m2 = 5.0;   ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;         ///< neighbour off the plane: no plane
   double convergence_eps = 0.001;         ///< per-component increment bound
   double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
+  InitialCovarianceParams initial_cov;
+  /// Point accepted if |r| < residual_gate_factor·sqrt(range): FAST-LIO's 1 − 0.9|r|/√range > 0.9
+  /// is factor 1/9.
+  double residual_gate_factor = 1.0 / 9.0;
+  double init_insert_time_s = 0.1;       ///< first scans: insertion skips the voxel test
+  double max_imu_gap_s = 0.05;           ///< IMU may end at most this before scan end (extrapolated)
+  /// Degenerate if min eigenvalue of HᵀH position block (Σ n nᵀ over effective points) is below.
+  double degeneracy_min_eig_position = 10.0;
+  /// Degenerate if min eigenvalue of HᵀH rotation block (m²) is below.
+  double degeneracy_min_eig_rotation = 10.0;
+  std::size_t max_imu_buffer = 4000;     ///< IMU samples buffered without scans (then oldest dropped)
+
+  /// Empty when valid, else "key: reason" naming the first bad key (FAST-LIO key names).
+  [[nodiscard]] std::string validate() const;
 };
 
 }  // namespace frlio::core

@@ -1,3 +1,5 @@
-# frlio_map: owned by the map module (placeholder until it lands)
-add_library(frlio_map INTERFACE)
-target_include_directories(frlio_map INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_map: incremental k-d tree (ikd-Tree operations), local map cube, insertion policy.
+# Depends only on Eigen (style.md).
+frlio_add_library(frlio_map
+  SOURCES ikd_tree.cpp local_map.cpp map_insertion.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,9 +1,16 @@
 // Incremental k-d tree with ikd-Tree's operations: on-tree downsampled insertion, lazy (box)
 // deletion, partial rebuild on balance/deletion criteria, bounded k-NN. Single writer.
+//
+// Hand-written from the ikd-Tree description in docs/map.md (no Debian library offers an
+// incremental k-d tree with lazy deletion and on-tree downsampling; nanoflann is static).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,6 +23,12 @@ struct IkdTreeParams {
   double balance_criterion = 0.6;  ///< rebuild when a side holds more than this share (α_bal)
   float downsample_voxel_m = 0.5f; ///< voxel side for add_points(..., downsample = true)
   std::size_t min_rebuild_size = 10;
+
+  /// Largest accepted min_rebuild_size: bounds the depth (and the recursion) of the tree.
+  static constexpr std::size_t kMaxMinRebuildSize = 1024;
+
+  /// Empty when usable; otherwise a message naming the bad key and why.
+  [[nodiscard]] std::optional<std::string> validate() const;
 };
 
 /// Result of a k-NN query, nearest first.
@@ -28,8 +41,24 @@ struct KnnResult {
   }
 };
 
+/// Shape statistics (tests, benchmarks, logging).
+struct IkdTreeStats {
+  std::size_t valid_points = 0;      ///< size()
+  std::size_t stored_nodes = 0;      ///< nodes in the tree, lazily deleted ones included
+  std::size_t depth = 0;             ///< longest root-to-leaf path in nodes (0: empty)
+  std::size_t rebuilds = 0;          ///< partial rebuilds since construction
+  std::size_t rebuilt_points = 0;    ///< points re-laid by those rebuilds
+  std::size_t memory_bytes = 0;      ///< heap held by the node pool and scratch buffers
+};
+
+/// Every operation is deterministic: the same sequence of calls gives the same tree and the
+/// same query results. Writers (build, add_points, delete_*, restore_box) must come from one
+/// thread; knn()/box_search()/flatten()/size() are const and may run concurrently with each
+/// other (each caller with its own output) while no writer runs. Non-finite input points are
+/// ignored. A moved-from tree may only be destroyed or assigned to.
 class IkdTree {
  public:
+  /// Throws std::invalid_argument when params.validate() fails (caller bug).
   explicit IkdTree(const IkdTreeParams& params = {});
   ~IkdTree();
   IkdTree(IkdTree&&) noexcept;
@@ -44,16 +73,29 @@ class IkdTree {
   std::size_t add_points(std::span<const Eigen::Vector3f> points, bool downsample);
   /// Lazily deletes every point inside the half-open box [min, max). Returns points deleted.
   std::size_t delete_box(const Eigen::AlignedBox3f& box);
+  /// Lazily deletes every valid point exactly equal to one of `points` (duplicates included).
+  /// Returns points deleted.
+  std::size_t delete_points(std::span<const Eigen::Vector3f> points);
+  /// Brings back points of [min, max) removed by delete_box/delete_points that no rebuild has
+  /// physically dropped yet. Points removed by downsampling are never brought back.
+  /// Returns points restored.
+  std::size_t restore_box(const Eigen::AlignedBox3f& box);
   /// k nearest valid points within max_dist_m (<= 0: unbounded), nearest first.
   void knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResult& out) const;
+  /// Appends every valid point inside the half-open box [min, max) to `out`.
+  void box_search(const Eigen::AlignedBox3f& box, std::vector<Eigen::Vector3f>& out) const;
   /// Number of valid (not deleted) points.
   [[nodiscard]] std::size_t size() const;
   /// Every valid point (for map export).
   [[nodiscard]] std::vector<Eigen::Vector3f> flatten() const;
+  /// Points restore_box() could still bring back (lazily deleted, not by downsampling).
+  [[nodiscard]] std::vector<Eigen::Vector3f> restorable_points() const;
+  [[nodiscard]] IkdTreeStats stats() const;
+  [[nodiscard]] const IkdTreeParams& params() const;
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace frlio::map

@@ -1,3 +1,5 @@
-# frlio_sim: owned by the sim module (placeholder until it lands)
-add_library(frlio_sim INTERFACE)
-target_include_directories(frlio_sim INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_sim: scenes, trajectories, Mid-360 and IMU models, mocap, faults, flights (Eigen + core types).
+frlio_add_library(frlio_sim
+  SOURCES random.cpp scene.cpp scenes.cpp trajectory.cpp trajectories.cpp mid360.cpp
+          imu_model.cpp faults.cpp flight.cpp
+  PUBLIC_DEPS Eigen3::Eigen frlio_core)

@@ -1,3 +1,4 @@
-# frlio_core_input: scan accumulator and preprocessing (placeholder until its sources land)
-add_library(frlio_core_input INTERFACE)
-target_include_directories(frlio_core_input INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_core_input: scan accumulator, preprocessing, voxel downsample, sync parameters (Eigen only).
+frlio_add_library(frlio_core_input
+  SOURCES scan_accumulator.cpp preprocessor.cpp voxel_downsample.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

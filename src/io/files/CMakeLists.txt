@@ -1,3 +1,4 @@
-# frlio_io_files (placeholder until its sources land)
-add_library(frlio_io_files INTERFACE)
-target_include_directories(frlio_io_files INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_io_files: TUM trajectories, PCD clouds, numeric CSV tables (plain files, no ROS).
+frlio_add_library(frlio_io_files
+  SOURCES text_number.cpp tum.cpp pcd.cpp csv.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

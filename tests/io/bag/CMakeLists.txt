@@ -1,1 +1,9 @@
-# Tests of frlio_io (bag).
+# Tests of frlio_io_bag: metadata.yaml, sqlite3 storage, bag directories/split bags, ROS 1 bags.
+find_package(SQLite3 REQUIRED)
+frlio_add_gtest(frlio_io_bag_tests
+  SOURCES
+    metadata_test.cpp
+    sqlite3_test.cpp
+    directory_test.cpp
+    ros1_test.cpp
+  LIBS frlio_io_bag frlio_io_mcap frlio_io_codec SQLite::SQLite3)

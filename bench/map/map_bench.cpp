@@ -1,0 +1,275 @@
+// Map benchmarks on indoor-like scenes (points on planes): IkdTree k-NN / insert / box delete,
+// against brute force and nanoflann's static KD-tree; memory per point as counters.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "map/ikd_tree.hpp"
+
+#ifdef FRLIO_HAVE_NANOFLANN
+#include <nanoflann.hpp>
+#endif
+
+namespace {
+
+using frlio::map::IkdTree;
+using frlio::map::IkdTreeParams;
+using frlio::map::KnnResult;
+using Points = std::vector<Eigen::Vector3f>;
+
+struct Rect {  // origin + u [0,1] * a + v [0,1] * b
+  Eigen::Vector3f origin, a, b;
+  float area() const { return a.cross(b).norm(); }
+};
+
+/// A 40 x 25 x 3 m hall (floor, ceiling, four walls) with 24 box-shaped furniture items,
+/// sampled uniformly by area with 1 cm Gaussian noise.
+std::vector<Rect> indoor_scene() {
+  std::vector<Rect> r;
+  const float L = 40, W = 25, H = 3;
+  r.push_back({{0, 0, 0}, {L, 0, 0}, {0, W, 0}});
+  r.push_back({{0, 0, H}, {L, 0, 0}, {0, W, 0}});
+  r.push_back({{0, 0, 0}, {L, 0, 0}, {0, 0, H}});
+  r.push_back({{0, W, 0}, {L, 0, 0}, {0, 0, H}});
+  r.push_back({{0, 0, 0}, {0, W, 0}, {0, 0, H}});
+  r.push_back({{L, 0, 0}, {0, W, 0}, {0, 0, H}});
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> ux(2, L - 4), uy(2, W - 4), us(0.5f, 2.0f);
+  for (int i = 0; i < 24; ++i) {
+    const Eigen::Vector3f o(ux(rng), uy(rng), 0);
+    const float sx = us(rng), sy = us(rng), sz = us(rng);
+    r.push_back({o + Eigen::Vector3f(0, 0, sz), {sx, 0, 0}, {0, sy, 0}});  // top
+    r.push_back({o, {sx, 0, 0}, {0, 0, sz}});
+    r.push_back({o + Eigen::Vector3f(0, sy, 0), {sx, 0, 0}, {0, 0, sz}});
+    r.push_back({o, {0, sy, 0}, {0, 0, sz}});
+    r.push_back({o + Eigen::Vector3f(sx, 0, 0), {0, sy, 0}, {0, 0, sz}});
+  }
+  return r;
+}
+
+Points sample_scene(std::size_t n, std::uint32_t seed) {
+  static_assert(sizeof(float) == 4);
+  const auto rects = indoor_scene();
+  std::vector<float> cum;
+  float total = 0;
+  for (const auto& r : rects) cum.push_back(total += r.area());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u01(0, 1);
+  std::normal_distribution<float> noise(0, 0.01f);
+  Points pts(n);
+  for (auto& p : pts) {
+    const float pick = u01(rng) * total;
+    const auto i = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), pick) -
+                                            cum.begin());
+    const Rect& r = rects[std::min(i, rects.size() - 1)];
+    p = r.origin + u01(rng) * r.a + u01(rng) * r.b +
+        Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
+  }
+  return pts;
+}
+
+Points queries_near(const Points& pts, std::size_t n, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> off(0, 0.1f);
+  Points q(n);
+  for (auto& p : q) p = pts[rng() % pts.size()] + Eigen::Vector3f(off(rng), off(rng), off(rng));
+  return q;
+}
+
+constexpr int kK = 5;
+constexpr std::size_t kQueries = 4096;
+
+void BM_IkdKnn(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  const auto qs = queries_near(pts, kQueries, 2);
+  IkdTree tree;
+  tree.build(pts);
+  KnnResult r;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    tree.knn(qs[i++ % kQueries], kK, 0.0f, r);
+    benchmark::DoNotOptimize(r.sq_dist_m2.data());
+  }
+  state.counters["bytes_per_point"] =
+      static_cast<double>(tree.stats().memory_bytes) / static_cast<double>(pts.size());
+  state.counters["depth"] = static_cast<double>(tree.stats().depth);
+}
+
+/// Same query on a tree grown by incremental insertion (rebuilds included), as in mapping.
+void BM_IkdKnnIncremental(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  const auto qs = queries_near(pts, kQueries, 2);
+  IkdTree tree;
+  for (std::size_t b = 0; b < pts.size(); b += 1000) {
+    tree.add_points(std::span(pts).subspan(b, std::min<std::size_t>(1000, pts.size() - b)), false);
+  }
+  KnnResult r;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    tree.knn(qs[i++ % kQueries], kK, 0.0f, r);
+    benchmark::DoNotOptimize(r.sq_dist_m2.data());
+  }
+  const auto s = tree.stats();
+  state.counters["bytes_per_point"] =
+      static_cast<double>(s.memory_bytes) / static_cast<double>(pts.size());
+  state.counters["depth"] = static_cast<double>(s.depth);
+  state.counters["rebuilt_pts_per_pt"] =
+      static_cast<double>(s.rebuilt_points) / static_cast<double>(pts.size());
+}
+
+void BM_BruteForceKnn(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  const auto qs = queries_near(pts, kQueries, 2);
+  std::vector<std::pair<float, std::uint32_t>> best;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3f& q = qs[i++ % kQueries];
+    best.assign(kK, {std::numeric_limits<float>::infinity(), 0});
+    std::make_heap(best.begin(), best.end());
+    for (std::uint32_t j = 0; j < pts.size(); ++j) {
+      const float d2 = (pts[j] - q).squaredNorm();
+      if (d2 < best.front().first) {
+        std::pop_heap(best.begin(), best.end());
+        best.back() = {d2, j};
+        std::push_heap(best.begin(), best.end());
+      }
+    }
+    benchmark::DoNotOptimize(best.data());
+  }
+}
+
+void BM_IkdBuild(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  for (auto _ : state) {
+    IkdTree tree;
+    tree.build(pts);
+    benchmark::DoNotOptimize(tree.size());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+/// Scan-sized batches (2000 points) on the same surfaces into a map of range(0) points.
+void insert_bench(benchmark::State& state, bool downsample, float voxel_m) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto map_pts = sample_scene(n, 1);
+  const auto scan_pts = sample_scene(2000 * 64, 3);
+  IkdTreeParams params;
+  params.downsample_voxel_m = voxel_m;
+  IkdTree tree(params);
+  if (downsample) {
+    tree.add_points(map_pts, true);  // a downsampled map, as the estimator keeps it
+  } else {
+    tree.build(map_pts);
+  }
+  std::size_t batch = 0;
+  std::size_t inserted = 0;
+  for (auto _ : state) {
+    inserted +=
+        tree.add_points(std::span(scan_pts).subspan((batch++ % 64) * 2000, 2000), downsample);
+  }
+  state.SetItemsProcessed(state.iterations() * 2000);
+  state.counters["kept_per_batch"] =
+      static_cast<double>(inserted) / static_cast<double>(state.iterations());
+  state.counters["map_points"] = static_cast<double>(tree.size());
+}
+void BM_IkdInsertPlain(benchmark::State& state) { insert_bench(state, false, 0.5f); }
+void BM_IkdInsertDownsample(benchmark::State& state) { insert_bench(state, true, 0.1f); }
+
+/// A 1 m slab across the hall (~2.5% of the points), lazily deleted; rebuilds that the
+/// delete criterion triggers are part of the cost. The tree is rebuilt outside the timing.
+void BM_IkdDeleteBox(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  IkdTree tree;
+  float x = 1.0f;
+  std::size_t deleted = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tree.build(pts);
+    x = x > 37.0f ? 1.0f : x + 3.0f;
+    state.ResumeTiming();
+    deleted += tree.delete_box(
+        Eigen::AlignedBox3f(Eigen::Vector3f(x, -1, -1), Eigen::Vector3f(x + 1.0f, 26, 4)));
+  }
+  state.counters["deleted_per_op"] =
+      static_cast<double>(deleted) / static_cast<double>(state.iterations());
+}
+
+/// FAST-LIO's cube move: the far 10 m of the hall in one box (~25% of the points).
+void BM_IkdDeleteFarSlab(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  IkdTree tree;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tree.build(pts);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(tree.delete_box(
+        Eigen::AlignedBox3f(Eigen::Vector3f(30, -1, -1), Eigen::Vector3f(41, 26, 4))));
+  }
+}
+
+#ifdef FRLIO_HAVE_NANOFLANN
+struct CloudAdaptor {
+  const Points* pts;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
+  template <class Bbox>
+  bool kdtree_get_bbox(Bbox&) const {
+    return false;
+  }
+};
+using NanoTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
+                                        CloudAdaptor, 3, std::uint32_t>;
+
+void BM_NanoflannKnn(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  const auto qs = queries_near(pts, kQueries, 2);
+  CloudAdaptor cloud{&pts};
+  NanoTree index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  index.buildIndex();
+  std::uint32_t idx[kK];
+  float d2[kK];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    index.knnSearch(qs[i++ % kQueries].data(), kK, idx, d2);
+    benchmark::DoNotOptimize(d2);
+  }
+  // Index memory only: nanoflann reads the caller's points (12 B/point more if counted).
+  state.counters["bytes_per_point"] =
+      static_cast<double>(index.usedMemory(index)) / static_cast<double>(pts.size());
+}
+
+void BM_NanoflannBuild(benchmark::State& state) {
+  const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
+  CloudAdaptor cloud{&pts};
+  for (auto _ : state) {
+    NanoTree index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    index.buildIndex();
+    benchmark::DoNotOptimize(&index);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+#endif
+
+}  // namespace
+
+BENCHMARK(BM_IkdKnn)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_IkdKnnIncremental)->Arg(100'000)->Arg(1'000'000);
+#ifdef FRLIO_HAVE_NANOFLANN
+BENCHMARK(BM_NanoflannKnn)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_NanoflannBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+#endif
+BENCHMARK(BM_BruteForceKnn)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkdBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IkdInsertPlain)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)->Iterations(25);
+BENCHMARK(BM_IkdInsertDownsample)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)->Iterations(25);
+BENCHMARK(BM_IkdDeleteBox)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)
+    ->Iterations(20);
+BENCHMARK(BM_IkdDeleteFarSlab)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)
+    ->Iterations(10);
+
+BENCHMARK_MAIN();

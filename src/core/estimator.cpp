@@ -1,0 +1,356 @@
+// The estimator: IMU buffering and init, per-scan propagation, deskew, IESKF update, map upkeep.
+#include "core/estimator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+
+#include "core/imu_init.hpp"
+#include "core/scan_registration.hpp"
+#include "core/scan_trajectory.hpp"
+#include "core/voxel_filter.hpp"
+#include "map/ikd_tree.hpp"
+#include "map/local_map.hpp"
+#include "map/map_insertion.hpp"
+
+namespace frlio::core {
+
+std::string_view to_string(ScanStatus s) {
+  switch (s) {
+    case ScanStatus::kInitialising: return "initialising";
+    case ScanStatus::kInitialised: return "initialised";
+    case ScanStatus::kRejectedInitMotion: return "rejected-init-motion";
+    case ScanStatus::kRejectedInitAccel: return "rejected-init-accel";
+    case ScanStatus::kMapInitialised: return "map-initialised";
+    case ScanStatus::kOk: return "ok";
+    case ScanStatus::kDegraded: return "degraded";
+    case ScanStatus::kNoEffectivePoints: return "no-effective-points";
+    case ScanStatus::kTooFewPoints: return "too-few-points";
+    case ScanStatus::kImuGap: return "imu-gap";
+    case ScanStatus::kStaleScan: return "stale-scan";
+  }
+  return "unknown";
+}
+
+bool has_state(ScanStatus s) {
+  switch (s) {
+    case ScanStatus::kInitialising:
+    case ScanStatus::kRejectedInitMotion:
+    case ScanStatus::kRejectedInitAccel:
+      return false;
+    default:
+      return true;
+  }
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double elapsed_us(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+map::IkdTreeParams tree_params(const EstimatorParams& p) {
+  map::IkdTreeParams t;
+  t.downsample_voxel_m = static_cast<float>(p.filter_size_map_m);
+  return t;
+}
+
+map::LocalMapParams local_map_params(const EstimatorParams& p) {
+  map::LocalMapParams l;
+  l.cube_side_length_m = p.cube_side_length_m;
+  l.det_range_m = p.det_range_m;
+  return l;
+}
+
+const EstimatorParams& checked(const EstimatorParams& p) {
+  const std::string err = p.validate();
+  if (!err.empty()) throw std::invalid_argument("EstimatorParams: " + err);
+  return p;
+}
+
+}  // namespace
+
+struct Estimator::Impl {
+  explicit Impl(const EstimatorParams& p)
+      : params(checked(p)), tree(tree_params(p)), local_map(local_map_params(p)) {
+    insertion.voxel_m = static_cast<float>(p.filter_size_map_m);
+    insertion.num_match_points = p.num_neighbors;
+  }
+
+  EstimatorParams params;
+  map::IkdTree tree;
+  map::LocalMap local_map;
+  map::MapInsertionParams insertion;
+
+  bool initialised = false;
+  bool map_built = false;
+  int64_t map_built_t_ns = 0;
+  AccelNormaliser normaliser;
+  NavState x;
+  StateMatrix P = StateMatrix::Identity();
+  std::vector<ImuSample> imu;  // time-ordered; imu[0] may precede x.t_ns (interval head)
+  bool have_last_imu = false;
+  int64_t last_imu_t_ns = 0;
+  EstimatorCounters counters;
+
+  // Per-scan buffers, reused (allocation-free once warm).
+  ScanTrajectory trajectory;
+  std::vector<Eigen::Vector3f> deskewed;   // LiDAR frame at scan end
+  std::vector<Eigen::Vector3f> down;       // voxel-filtered, LiDAR frame
+  std::vector<Eigen::Vector3f> down_world;
+  RegistrationWorkspace registration;
+  VoxelFilter voxel;
+  map::MapInsertionPlan plan;
+
+  void add_imu(const ImuSample& s_in);
+  void process(const LidarScan& scan, ScanResult& out);
+  void try_init(const LidarScan& scan, ScanResult& out);
+  bool propagate_to(int64_t end_ns, bool& gap);
+  void update(ScanResult& out);
+  void insert_into_map(int64_t t_ns);
+  void transform_down(const NavState& s);
+  void register_points(ScanResult& out) const;
+};
+
+void Estimator::Impl::add_imu(const ImuSample& s_in) {
+  ++counters.imu_received;
+  if (!s_in.gyro_rad_s.allFinite() || !s_in.acc_raw.allFinite()) {
+    ++counters.imu_dropped_invalid;
+    return;
+  }
+  ImuSample s = s_in;
+  s.t_ns -= static_cast<int64_t>(std::llround(params.time_offset_lidar_to_imu_s * 1e9));
+  if (have_last_imu && s.t_ns <= last_imu_t_ns) {
+    ++counters.imu_dropped_out_of_order;
+    return;
+  }
+  have_last_imu = true;
+  last_imu_t_ns = s.t_ns;
+  if (imu.size() >= params.max_imu_buffer) {
+    imu.erase(imu.begin());
+    ++counters.imu_dropped_overflow;
+  }
+  imu.push_back(s);
+}
+
+void Estimator::Impl::try_init(const LidarScan& scan, ScanResult& out) {
+  const auto last = std::upper_bound(imu.begin(), imu.end(), scan.end_ns,
+                                     [](int64_t t, const ImuSample& s) { return t < s.t_ns; });
+  const std::size_t n = static_cast<std::size_t>(last - imu.begin());
+  const InitResult r =
+      static_init(std::span<const ImuSample>(imu.data(), n), params.init, params.extrinsic);
+  switch (r.outcome) {
+    case InitOutcome::kNotEnoughData:
+      out.status = ScanStatus::kInitialising;
+      return;
+    case InitOutcome::kMoving:
+    case InitOutcome::kBadAccel:
+      // Restart the window with the samples after this scan.
+      imu.erase(imu.begin(), last);
+      out.status = r.outcome == InitOutcome::kMoving ? ScanStatus::kRejectedInitMotion
+                                                     : ScanStatus::kRejectedInitAccel;
+      return;
+    case InitOutcome::kOk:
+      break;
+  }
+  initialised = true;
+  normaliser = r.normaliser;
+  x = r.state;
+  P = initial_covariance(params.initial_cov);
+  imu.erase(imu.begin(), imu.begin() + static_cast<std::ptrdiff_t>(n - 1));  // keep the head
+  out.status = ScanStatus::kInitialised;
+}
+
+bool Estimator::Impl::propagate_to(int64_t end_ns, bool& gap) {
+  trajectory.clear();
+  const int64_t max_gap_ns = static_cast<int64_t>(std::llround(params.max_imu_gap_s * 1e9));
+  // First sample after the state time.
+  auto it = std::upper_bound(imu.begin(), imu.end(), x.t_ns,
+                             [](int64_t t, const ImuSample& s) { return t < s.t_ns; });
+  const ImuSample* prev = it == imu.begin() ? nullptr : &*(it - 1);
+  if (prev == nullptr && it == imu.end()) return false;  // no IMU at all
+  ImuInput u_last;
+  bool have_input = false;
+  for (; it != imu.end() && it->t_ns <= end_ns; ++it) {
+    const ImuSample& a = prev != nullptr ? *prev : *it;
+    if (it->t_ns - (prev != nullptr ? prev->t_ns : x.t_ns) > max_gap_ns) gap = true;
+    u_last = midpoint_input(a, *it, normaliser);
+    have_input = true;
+    trajectory.push(x, u_last);
+    propagate_with_covariance(x, P, u_last, 1e-9 * double(it->t_ns - x.t_ns), params.imu_noise);
+    x.t_ns = it->t_ns;
+    prev = &*it;
+  }
+  if (x.t_ns < end_ns) {
+    if (it != imu.end()) {
+      // The interval straddling the scan end: same midpoint input the next scan will use.
+      const ImuSample& a = prev != nullptr ? *prev : *it;
+      if (it->t_ns - a.t_ns > max_gap_ns) gap = true;
+      u_last = midpoint_input(a, *it, normaliser);
+    } else {
+      // IMU ends before the scan: hold the last input (FAST-LIO), flag a gap if too long.
+      if (end_ns - prev->t_ns > max_gap_ns) gap = true;
+      if (!have_input) u_last = midpoint_input(*prev, *prev, normaliser);
+    }
+    trajectory.push(x, u_last);
+    propagate_with_covariance(x, P, u_last, 1e-9 * double(end_ns - x.t_ns), params.imu_noise);
+    x.t_ns = end_ns;
+  }
+  // Keep the last sample at or before the new state time as the next interval's head.
+  auto head = std::upper_bound(imu.begin(), imu.end(), x.t_ns,
+                               [](int64_t t, const ImuSample& s) { return t < s.t_ns; });
+  if (head != imu.begin()) imu.erase(imu.begin(), head - 1);
+  return true;
+}
+
+void Estimator::Impl::transform_down(const NavState& s) {
+  down_world.resize(down.size());
+  const Eigen::Matrix3d R_w_l = s.R_w_i * s.R_i_l;
+  const Eigen::Vector3d t_w_l = s.R_w_i * s.t_i_l + s.p_w_i;
+  for (std::size_t i = 0; i < down.size(); ++i) {
+    down_world[i] = (R_w_l * down[i].cast<double>() + t_w_l).cast<float>();
+  }
+}
+
+void Estimator::Impl::register_points(ScanResult& out) const {
+  out.registered_points_w.resize(deskewed.size());
+  const Eigen::Matrix3d R_w_l = x.R_w_i * x.R_i_l;
+  const Eigen::Vector3d t_w_l = x.R_w_i * x.t_i_l + x.p_w_i;
+  for (std::size_t i = 0; i < deskewed.size(); ++i) {
+    out.registered_points_w[i] = (R_w_l * deskewed[i].cast<double>() + t_w_l).cast<float>();
+  }
+}
+
+void Estimator::Impl::update(ScanResult& out) {
+  const RegistrationOutcome r = register_scan(params, tree, down, x, P, registration);
+  out.iterations = r.iterations;
+  out.converged = r.converged;
+  out.effective_points = r.effective_points;
+  out.min_eig_position = r.min_eig_position;
+  out.min_eig_rotation = r.min_eig_rotation;
+  if (!r.updated) {
+    out.status = ScanStatus::kNoEffectivePoints;
+    return;
+  }
+  const bool degenerate = r.min_eig_position < params.degeneracy_min_eig_position ||
+                          r.min_eig_rotation < params.degeneracy_min_eig_rotation;
+  out.status = degenerate ? ScanStatus::kDegraded : ScanStatus::kOk;
+}
+
+void Estimator::Impl::insert_into_map(int64_t t_ns) {
+  transform_down(x);
+  const bool initial_phase = 1e-9 * double(t_ns - map_built_t_ns) < params.init_insert_time_s;
+  map::plan_map_insertion(down_world,
+                          std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()),
+                          insertion, initial_phase, plan);
+  map::apply_map_insertion(tree, plan);
+}
+
+void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
+  const Clock::time_point t_start = Clock::now();
+  out.status = ScanStatus::kInitialising;
+  out.timings = {};
+  out.input_points = out.downsampled_points = out.effective_points = out.iterations = 0;
+  out.converged = false;
+  out.min_eig_position = out.min_eig_rotation = 0.0;
+  out.registered_points_w.clear();
+  ++counters.scans_processed;
+  auto finish = [&] {
+    out.state = x;
+    out.covariance = P;
+    out.map_points = tree.size();
+    out.timings.total_us = elapsed_us(t_start, Clock::now());
+  };
+  if (!initialised) {
+    try_init(scan, out);
+    finish();
+    return;
+  }
+  if (scan.end_ns <= x.t_ns) {
+    out.status = ScanStatus::kStaleScan;
+    finish();
+    return;
+  }
+  bool gap = false;
+  if (!propagate_to(scan.end_ns, gap)) {
+    out.status = ScanStatus::kImuGap;
+    finish();
+    return;
+  }
+  const Clock::time_point t_prop = Clock::now();
+  out.timings.propagate_us = elapsed_us(t_start, t_prop);
+
+  counters.points_dropped_invalid += deskew_to_end(scan.points, trajectory, x, deskewed);
+  voxel.apply(deskewed, params.filter_size_surf_m, down);
+  out.input_points = static_cast<int>(deskewed.size());
+  out.downsampled_points = static_cast<int>(down.size());
+  const Clock::time_point t_deskew = Clock::now();
+  out.timings.deskew_us = elapsed_us(t_prop, t_deskew);
+
+  if (gap) {
+    out.status = ScanStatus::kImuGap;  // deskew unreliable: no update, no insertion
+  } else if (static_cast<int>(down.size()) < params.num_neighbors + 1) {
+    out.status = ScanStatus::kTooFewPoints;
+  } else if (!map_built) {
+    transform_down(x);
+    tree.build(down_world);
+    const Eigen::Vector3d p_w_l = x.p_w_i + x.R_w_i * x.t_i_l;
+    (void)local_map.update(p_w_l);
+    map_built = true;
+    map_built_t_ns = scan.end_ns;
+    out.status = ScanStatus::kMapInitialised;
+    out.timings.map_us = elapsed_us(t_deskew, Clock::now());
+  } else {
+    // Move the local cube with the predicted LiDAR position (FAST-LIO does this before the
+    // update), then register, then insert.
+    const Clock::time_point t0 = Clock::now();
+    const map::LocalMapUpdate lm = local_map.update(x.p_w_i + x.R_w_i * x.t_i_l);
+    if (lm.status == map::LocalMapUpdate::Status::kMoved) {
+      for (const Eigen::AlignedBox3f& box : lm.boxes_to_delete) tree.delete_box(box);
+    }
+    const Clock::time_point t1 = Clock::now();
+    update(out);
+    const Clock::time_point t2 = Clock::now();
+    // FAST-LIO inserts even without effective points (else an unmapped region never heals).
+    insert_into_map(scan.end_ns);
+    const Clock::time_point t3 = Clock::now();
+    out.timings.update_us = elapsed_us(t1, t2);
+    out.timings.map_us = elapsed_us(t0, t1) + elapsed_us(t2, t3);
+  }
+  register_points(out);
+  finish();
+}
+
+Estimator::Estimator(const EstimatorParams& params) : impl_(std::make_unique<Impl>(params)) {}
+Estimator::~Estimator() = default;
+Estimator::Estimator(Estimator&&) noexcept = default;
+Estimator& Estimator::operator=(Estimator&&) noexcept = default;
+
+void Estimator::add_imu(const ImuSample& sample) { impl_->add_imu(sample); }
+
+ScanResult Estimator::process_scan(const LidarScan& scan) {
+  ScanResult out;
+  impl_->process(scan, out);
+  return out;
+}
+
+void Estimator::process_scan(const LidarScan& scan, ScanResult& out) { impl_->process(scan, out); }
+
+bool Estimator::initialised() const { return impl_->initialised; }
+const NavState& Estimator::state() const { return impl_->x; }
+const StateMatrix& Estimator::covariance() const { return impl_->P; }
+const AccelNormaliser& Estimator::accel_normaliser() const { return impl_->normaliser; }
+const EstimatorParams& Estimator::params() const { return impl_->params; }
+EstimatorCounters Estimator::counters() const { return impl_->counters; }
+std::vector<Eigen::Vector3f> Estimator::map_points() const { return impl_->tree.flatten(); }
+std::size_t Estimator::map_size() const { return impl_->tree.size(); }
+
+void Estimator::reset() {
+  const EstimatorParams p = impl_->params;
+  impl_ = std::make_unique<Impl>(p);
+}
+
+}  // namespace frlio::core

@@ -1,0 +1,25 @@
+// Centroid voxel filter for the deskewed scan (mapping.filter_size_surf), deterministic and
+// allocation-free once warm. Hand-written: PCL's VoxelGrid is not a dependency of core.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace frlio::core {
+
+class VoxelFilter {
+ public:
+  /// One point per occupied voxel of side leaf_m (origin-anchored grid): the voxel centroid.
+  /// Output in voxel-key order (independent of input order within a voxel up to rounding of
+  /// the sum, which follows input order). Non-finite input points are dropped.
+  void apply(std::span<const Eigen::Vector3f> in, double leaf_m, std::vector<Eigen::Vector3f>& out);
+
+ private:
+  std::vector<std::pair<uint64_t, uint32_t>> keys_;
+};
+
+}  // namespace frlio::core

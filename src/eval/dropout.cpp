@@ -1,0 +1,87 @@
+// Dropout drift and re-convergence (see dropout.hpp).
+#include "eval/dropout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "eval/association.hpp"
+
+namespace frlio::eval {
+namespace {
+
+// Latest estimate with stamp ≤ t, or nullptr.
+const PoseSample* held(std::span<const PoseSample> est, int64_t t) {
+  const auto it = std::upper_bound(est.begin(), est.end(), t,
+                                   [](int64_t q, const PoseSample& s) { return q < s.t_ns; });
+  return it == est.begin() ? nullptr : &*(it - 1);
+}
+
+}  // namespace
+
+void DropoutOptions::validate() const {
+  if (window.end_ns < window.start_ns) throw std::invalid_argument("dropout window ends before it starts");
+  if (!(pre_window_s > 0)) throw std::invalid_argument("dropout.pre_window_s must be > 0");
+  if (!(reconverge_factor > 0)) throw std::invalid_argument("dropout.reconverge_factor must be > 0");
+}
+
+DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
+                              std::span<const PoseSample> gt, const DropoutOptions& options) {
+  options.validate();
+  DropoutResult out;
+  out.window = options.window;
+  const int64_t start = options.window.start_ns, end = options.window.end_ns;
+  // Errors at arbitrary t: held estimate vs interpolated ground truth (gap check disabled: the gt
+  // is dense by assumption; a gap only makes the error at its interior approximate).
+  const auto error_at = [&](int64_t t) -> std::optional<Eigen::Vector3d> {
+    const PoseSample* e = held(est_aligned, t);
+    const auto g = interpolate_pose(gt, t, std::numeric_limits<int64_t>::max());
+    if (e == nullptr || !g) return std::nullopt;
+    return (e->p_w_b - g->p_w_b).eval();
+  };
+  const auto e_start = error_at(start);
+  const auto e_end = error_at(end);
+  if (!e_start || !e_end) {
+    out.problem = "no estimate or ground truth at the window start/end";
+    return out;
+  }
+  out.valid = true;
+  out.error_at_start_m = e_start->norm();
+  out.error_at_end_m = e_end->norm();
+  out.drift_m = out.error_at_end_m - out.error_at_start_m;
+  out.drift_vector_m = *e_end - *e_start;
+  out.max_error_in_window_m = std::max(out.error_at_start_m, out.error_at_end_m);
+  const auto pre_ns = static_cast<int64_t>(std::llround(options.pre_window_s * 1e9));
+  double pre_sum_sq = 0;
+  size_t pre_count = 0;
+  const int64_t trace_from = start - 2'000'000'000LL, trace_to = end + 3'000'000'000LL;
+  for (const PoseSample& g : gt) {
+    if (g.t_ns > trace_to && out.reconverge_s) break;
+    const PoseSample* e = held(est_aligned, g.t_ns);
+    if (e == nullptr) continue;
+    const double err = (e->p_w_b - g.p_w_b).norm();
+    if (g.t_ns >= trace_from && g.t_ns <= trace_to) {
+      out.t_ns.push_back(g.t_ns);
+      out.error_m.push_back(err);
+    }
+    if (g.t_ns >= start - pre_ns && g.t_ns < start) {
+      pre_sum_sq += err * err;
+      ++pre_count;
+    }
+    if (g.t_ns >= start && g.t_ns <= end) {
+      out.max_error_in_window_m = std::max(out.max_error_in_window_m, err);
+    }
+    if (g.t_ns >= end && !out.reconverge_s && pre_count > 0) {
+      const double level = std::sqrt(pre_sum_sq / static_cast<double>(pre_count));
+      if (err <= options.reconverge_factor * level) {
+        out.reconverge_s = static_cast<double>(g.t_ns - end) * 1e-9;
+      }
+    }
+  }
+  out.pre_level_m = pre_count > 0 ? std::sqrt(pre_sum_sq / static_cast<double>(pre_count)) : 0.0;
+  if (pre_count == 0) out.problem = "no ground truth in the pre-dropout window";
+  return out;
+}
+
+}  // namespace frlio::eval

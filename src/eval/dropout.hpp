@@ -1,0 +1,42 @@
+// LiDAR-dropout behaviour (the paper's Fig. 5): drift across a window and time to re-converge.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "eval/types.hpp"
+
+namespace frlio::eval {
+
+struct DropoutOptions {
+  TimeWindow window;               ///< absolute stamps of the dropout [start, end]
+  double pre_window_s = 1.0;       ///< pre-dropout level = RMS error over [start − this, start)
+  double reconverge_factor = 2.0;  ///< re-converged when error ≤ factor · pre-dropout level
+  void validate() const;           ///< throws std::invalid_argument
+};
+
+/// Errors are those a consumer sees: at every ground-truth stamp t, the latest estimate output
+/// with stamp ≤ t (zero-order hold; a frozen output keeps its last pose) minus the ground truth.
+struct DropoutResult {
+  TimeWindow window;
+  bool valid = false;
+  std::string problem;                ///< why not valid (no estimate before the window, ...)
+  double error_at_start_m = 0;        ///< |e(start)|
+  double error_at_end_m = 0;          ///< |e(end)|
+  double drift_m = 0;                 ///< |e(end)| − |e(start)|
+  Eigen::Vector3d drift_vector_m = Eigen::Vector3d::Zero();  ///< e(end) − e(start)
+  double max_error_in_window_m = 0;   ///< max |e(t)|, t in [start, end]
+  double pre_level_m = 0;             ///< RMS |e| over the pre-window
+  std::optional<double> reconverge_s; ///< first t ≥ end with |e| ≤ factor·pre_level, minus end
+  /// Held error trace around the window (gt stamps in [start − 2 s, end + 3 s]) for plots.
+  std::vector<int64_t> t_ns;
+  std::vector<double> error_m;
+};
+
+/// `est_aligned` sorted by time, in the ground-truth world frame (alignment applied).
+DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
+                              std::span<const PoseSample> gt, const DropoutOptions& options);
+
+}  // namespace frlio::eval

@@ -1,0 +1,52 @@
+// Absolute and relative trajectory errors, defined as evo's APE and RPE (see docs/eval.md).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "eval/types.hpp"
+
+namespace frlio::eval {
+
+/// ATE = evo APE on the full relative pose E_k = Q_k⁻¹ P_k (Q ground truth, P aligned estimate):
+/// translation error ||trans(E_k)|| = ||p_est − p_gt|| (m), rotation error = angle(rot(E_k)) (deg).
+struct AteResult {
+  ErrorStats translation_m;
+  ErrorStats rotation_deg;
+  std::vector<int64_t> t_ns;
+  std::vector<double> translation_error_m;
+  std::vector<double> rotation_error_deg;
+};
+
+/// `est` (aligned) and `gt` are associated pairs of equal length.
+AteResult compute_ate(std::span<const PoseSample> est, std::span<const PoseSample> gt);
+
+struct RpeOptions {
+  double delta_s = 1.0;  ///< Δ of time between the two poses of a pair
+  /// A pair (i, j) uses the j whose stamp is closest to t_i + Δ, kept when |t_j − t_i − Δ| ≤ tol.
+  /// Negative: 10 % of Δ.
+  double tolerance_s = -1.0;
+  /// false: consecutive, non-overlapping pairs (evo's default; next i = j). true: every i (evo
+  /// --all_pairs).
+  bool all_pairs = false;
+  void validate() const;
+};
+
+/// RPE = evo RPE: E_ij = (Q_i⁻¹ Q_j)⁻¹ (P_i⁻¹ P_j); translation ||trans(E_ij)|| (m), rotation
+/// angle(rot(E_ij)) (deg). Invariant to any rigid alignment of P.
+struct RpeResult {
+  double delta_s = 0;
+  ErrorStats translation_m;
+  ErrorStats rotation_deg;
+  std::vector<int64_t> t_ns;  ///< stamp of the pair's first pose
+  std::vector<double> translation_error_m;
+  std::vector<double> rotation_error_deg;
+};
+
+RpeResult compute_rpe(std::span<const PoseSample> est, std::span<const PoseSample> gt,
+                      const RpeOptions& options);
+
+/// Rotation angle of q in degrees, in [0, 180].
+double rotation_angle_deg(const Eigen::Quaterniond& q);
+
+}  // namespace frlio::eval

@@ -1,0 +1,180 @@
+// ROS 1 bag reader on librosbag-storage (Debian), with every exception caught at this edge.
+#include "io/rosbag2/ros1_reader.hpp"
+
+#include <map>
+
+#ifdef FRLIO_HAVE_ROSBAG
+#include <ros/serialization.h>
+#include <rosbag/bag.h>
+#include <rosbag/query.h>
+#include <rosbag/view.h>
+#endif
+
+namespace frlio::io::rosbag2 {
+
+#ifdef FRLIO_HAVE_ROSBAG
+
+namespace {
+
+int64_t to_ns(const ros::Time& t) {
+  return static_cast<int64_t>(t.sec) * 1'000'000'000 + static_cast<int64_t>(t.nsec);
+}
+
+ros::Time from_ns(int64_t ns) {
+  if (ns <= 0) return ros::TIME_MIN;
+  const int64_t max_ns = static_cast<int64_t>(UINT32_MAX) * 1'000'000'000 + 999'999'999;
+  if (ns >= max_ns) return ros::TIME_MAX;
+  return ros::Time(static_cast<uint32_t>(ns / 1'000'000'000),
+                   static_cast<uint32_t>(ns % 1'000'000'000));
+}
+
+}  // namespace
+
+struct Ros1Reader::Impl {
+  rosbag::Bag bag;
+  std::unique_ptr<rosbag::View> view;
+  rosbag::View::iterator it;
+  bool done = true;
+  std::map<std::string, size_t> topic_index;
+  std::map<std::string, std::string> definitions;  // by ROS 1 type
+  std::vector<uint8_t> buffer;
+};
+
+bool Ros1Reader::available() { return true; }
+
+Ros1Reader::Ros1Reader(std::string path) : path_(std::move(path)), impl_(std::make_unique<Impl>()) {}
+
+Ros1Reader::~Ros1Reader() {
+  try {
+    impl_->view.reset();
+    impl_->bag.close();
+  } catch (...) {
+    // closing a read-only bag cannot lose data
+  }
+}
+
+std::unique_ptr<Ros1Reader> Ros1Reader::open(const std::string& path) {
+  std::unique_ptr<Ros1Reader> reader(new Ros1Reader(path));
+  Impl& impl = *reader->impl_;
+  try {
+    impl.bag.open(path, rosbag::bagmode::Read);
+    rosbag::View all(impl.bag);
+    for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+      const auto found = impl.topic_index.find(c->topic);
+      if (found == impl.topic_index.end()) {
+        TopicInfo topic;
+        topic.name = c->topic;
+        topic.type = c->datatype;
+        topic.serialization_format = "ros1";
+        impl.topic_index[c->topic] = reader->topics_.size();
+        reader->topics_.push_back(std::move(topic));
+      } else if (reader->topics_[found->second].type != c->datatype) {
+        reader->log_.add(path, 0, c->topic,
+                         "connection with type " + c->datatype + " differs from " +
+                             reader->topics_[found->second].type);
+      }
+      if (!c->msg_def.empty()) impl.definitions.emplace(c->datatype, c->msg_def);
+    }
+    for (TopicInfo& topic : reader->topics_) {
+      rosbag::View one(impl.bag, rosbag::TopicQuery(topic.name));
+      topic.message_count = one.size();
+    }
+    if (all.size() > 0) {
+      reader->start_ns_ = to_ns(all.getBeginTime());
+      reader->end_ns_ = to_ns(all.getEndTime());
+    }
+    reader->rebuild_view();
+  } catch (const std::exception& e) {
+    throw BagError(path + ": cannot read ROS 1 bag: " + e.what());
+  } catch (...) {
+    throw BagError(path + ": cannot read ROS 1 bag: unknown error from librosbag");
+  }
+  return reader;
+}
+
+std::string Ros1Reader::message_definition(const std::string& type) const {
+  const auto it = impl_->definitions.find(type);
+  return it == impl_->definitions.end() ? std::string() : it->second;
+}
+
+void Ros1Reader::rebuild_view() {
+  Impl& impl = *impl_;
+  impl.done = true;
+  try {
+    impl.view.reset();
+    if (filter_.empty()) {
+      impl.view = std::make_unique<rosbag::View>(impl.bag, from_ns(seek_ns_));
+    } else {
+      impl.view = std::make_unique<rosbag::View>(impl.bag, rosbag::TopicQuery(filter_),
+                                                 from_ns(seek_ns_));
+    }
+    impl.it = impl.view->begin();
+    impl.done = impl.it == impl.view->end();
+  } catch (const std::exception& e) {
+    log_.add(path_, 0, "", std::string("cannot index messages: ") + e.what());
+  } catch (...) {
+    log_.add(path_, 0, "", "cannot index messages: unknown error from librosbag");
+  }
+}
+
+void Ros1Reader::set_topic_filter(const std::vector<std::string>& topics) {
+  filter_ = topics;
+  seek_ns_ = 0;
+  rebuild_view();
+}
+
+void Ros1Reader::seek(int64_t t_ns) {
+  seek_ns_ = t_ns;
+  rebuild_view();
+}
+
+bool Ros1Reader::next(BagMessageView& out) {
+  Impl& impl = *impl_;
+  if (impl.done) return false;
+  std::string topic_name;
+  try {
+    const rosbag::MessageInstance& m = *impl.it;
+    topic_name = m.getTopic();
+    impl.buffer.resize(m.size());
+    ros::serialization::OStream stream(impl.buffer.data(), static_cast<uint32_t>(impl.buffer.size()));
+    m.write(stream);
+    const auto found = impl.topic_index.find(topic_name);
+    if (found == impl.topic_index.end()) {
+      log_.add(path_, 0, topic_name, "message on a topic without a connection record");
+      impl.done = true;
+      return false;
+    }
+    out.topic = &topics_[found->second];
+    out.log_time_ns = to_ns(m.getTime());
+    out.publish_time_ns = out.log_time_ns;
+    out.data = std::span<const uint8_t>(impl.buffer.data(), impl.buffer.size());
+    ++impl.it;
+    impl.done = impl.it == impl.view->end();
+    return true;
+  } catch (const std::exception& e) {
+    log_.add(path_, 0, topic_name, std::string("librosbag: ") + e.what() + "; reading stops here");
+  } catch (...) {
+    log_.add(path_, 0, topic_name, "librosbag: unknown error; reading stops here");
+  }
+  impl.done = true;
+  return false;
+}
+
+#else  // !FRLIO_HAVE_ROSBAG
+
+struct Ros1Reader::Impl {};
+bool Ros1Reader::available() { return false; }
+Ros1Reader::Ros1Reader(std::string path) : path_(std::move(path)) {}
+Ros1Reader::~Ros1Reader() = default;
+std::unique_ptr<Ros1Reader> Ros1Reader::open(const std::string& path) {
+  throw BagError(path + ": ROS 1 bag support is not built (configure with -DFRLIO_WITH_ROS1=ON)");
+}
+std::string Ros1Reader::message_definition(const std::string&) const { return {}; }
+void Ros1Reader::rebuild_view() {}
+void Ros1Reader::set_topic_filter(const std::vector<std::string>&) {}
+void Ros1Reader::seek(int64_t) {}
+bool Ros1Reader::next(BagMessageView&) { return false; }
+
+#endif
+
+}  // namespace frlio::io::rosbag2

@@ -1,0 +1,690 @@
+// Incremental k-d tree (ikd-Tree operations), hand-written from the description in docs/map.md.
+//
+// Nodes live in one pool (std::vector<Node>, 32-bit child indices, a LIFO free list), 60 bytes
+// each. A write that marks a whole subtree (box delete, downsample delete, restore) records a
+// pending operation at the subtree root; writers push it to the children when they next pass
+// through, readers compose the pending operations of the ancestors on the way down and never
+// mutate. Points disappear physically only when a partial rebuild re-lays their subtree.
+#include "map/ikd_tree.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace frlio::map {
+namespace {
+
+constexpr std::uint32_t kNil = std::numeric_limits<std::uint32_t>::max();
+
+/// Operation applied to a whole subtree. kDsDelete absorbs everything; otherwise the newest
+/// of kDelete / kRestore wins (restore never touches downsample-deleted points).
+enum Op : std::uint8_t { kNone = 0, kDelete = 1, kDsDelete = 2, kRestore = 3 };
+
+Op compose(Op older, Op newer) {
+  if (newer == kNone) return older;
+  if (older == kDsDelete || newer == kDsDelete) return kDsDelete;
+  return newer;
+}
+
+constexpr std::uint8_t kFlagDeleted = 1u;
+constexpr std::uint8_t kFlagDsDeleted = 2u;  // implies kFlagDeleted
+constexpr int kPendingShift = 2;
+
+struct Node {
+  std::array<float, 3> p;   // the point
+  std::array<float, 3> lo;  // AABB of the subtree (deleted points included: still a bound)
+  std::array<float, 3> hi;
+  std::uint32_t left = kNil;
+  std::uint32_t right = kNil;
+  std::uint32_t size = 1;        // nodes in the subtree
+  std::uint32_t invalid = 0;     // deleted nodes in the subtree (downsample-deleted included)
+  std::uint32_t ds_invalid = 0;  // downsample-deleted nodes in the subtree
+  std::uint8_t axis = 0;
+  std::uint8_t flags = 0;  // kFlagDeleted | kFlagDsDeleted | pending op << kPendingShift
+
+  bool deleted() const { return (flags & kFlagDeleted) != 0; }
+  bool ds_deleted() const { return (flags & kFlagDsDeleted) != 0; }
+  Op pending() const { return static_cast<Op>(flags >> kPendingShift); }
+  void set_pending(Op op) {
+    flags = static_cast<std::uint8_t>((flags & 3u) | (static_cast<unsigned>(op) << kPendingShift));
+  }
+};
+static_assert(sizeof(Node) <= 64, "keep nodes memory-lean");
+
+using P3 = std::array<float, 3>;
+
+P3 to_p3(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3f to_vec(const P3& p) { return {p[0], p[1], p[2]}; }
+
+float sq_dist(const P3& a, const Eigen::Vector3f& q) {
+  const float dx = a[0] - q.x();
+  const float dy = a[1] - q.y();
+  const float dz = a[2] - q.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/// Squared distance from q to the node's AABB; never exceeds sq_dist() of a point inside it
+/// (float subtraction and squaring are monotone), so pruning on it is exact.
+float box_sq_dist(const Node& n, const Eigen::Vector3f& q) {
+  float d2 = 0.0f;
+  for (int a = 0; a < 3; ++a) {
+    float d = 0.0f;
+    if (q[a] < n.lo[a]) {
+      d = n.lo[a] - q[a];
+    } else if (q[a] > n.hi[a]) {
+      d = q[a] - n.hi[a];
+    }
+    d2 += d * d;
+  }
+  return d2;
+}
+
+bool finite(const Eigen::Vector3f& p) { return p.allFinite(); }
+
+/// Effective state of a node for readers, given the composed pending op of its ancestors.
+bool reader_point_valid(const Node& n, Op inherited) {
+  switch (inherited) {
+    case kNone:
+      return !n.deleted();
+    case kRestore:
+      return !n.ds_deleted();
+    default:
+      return false;
+  }
+}
+bool reader_subtree_empty(const Node& n, Op inherited) {
+  switch (inherited) {
+    case kNone:
+      return n.invalid == n.size;
+    case kRestore:
+      return n.ds_invalid == n.size;
+    default:
+      return true;
+  }
+}
+bool reader_point_restorable(const Node& n, Op inherited) {
+  switch (inherited) {
+    case kNone:
+      return n.deleted() && !n.ds_deleted();
+    case kDelete:
+      return !n.ds_deleted();
+    default:
+      return false;  // kRestore: valid or ds-deleted; kDsDelete: ds-deleted
+  }
+}
+
+// ---- Regions for the box operations: exact point predicate plus AABB tests for pruning. ----
+
+/// Half-open box [min, max).
+struct HalfOpenBox {
+  P3 min;
+  P3 max;
+  bool contains(const P3& p) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!(p[a] >= min[a] && p[a] < max[a])) return false;
+    }
+    return true;
+  }
+  bool covers(const Node& n) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!(n.lo[a] >= min[a] && n.hi[a] < max[a])) return false;
+    }
+    return true;
+  }
+  bool disjoint(const Node& n) const {
+    for (int a = 0; a < 3; ++a) {
+      if (n.hi[a] < min[a] || n.lo[a] >= max[a]) return true;
+    }
+    return false;
+  }
+};
+
+/// Every point exactly equal to `p`.
+struct ExactPoint {
+  P3 p;
+  bool contains(const P3& q) const { return q == p; }
+  bool covers(const Node& n) const { return n.lo == p && n.hi == p; }
+  bool disjoint(const Node& n) const {
+    for (int a = 0; a < 3; ++a) {
+      if (p[a] < n.lo[a] || p[a] > n.hi[a]) return true;
+    }
+    return false;
+  }
+};
+
+/// One downsampling voxel (floor-aligned grid of side s). Membership is decided by the voxel
+/// index of each coordinate alone, so the box search, the deletion and the insertion decision
+/// all agree even where float box bounds would round.
+struct Voxel {
+  std::array<std::int64_t, 3> index;
+  double side_m;
+  static std::int64_t index_of(float x, double side_m) {
+    return static_cast<std::int64_t>(std::floor(static_cast<double>(x) / side_m));
+  }
+  static std::array<std::int64_t, 3> index_of(const P3& p, double side_m) {
+    return {index_of(p[0], side_m), index_of(p[1], side_m), index_of(p[2], side_m)};
+  }
+  bool contains(const P3& p) const { return index_of(p, side_m) == index; }
+  bool covers(const Node& n) const {
+    return index_of(n.lo, side_m) == index && index_of(n.hi, side_m) == index;
+  }
+  bool disjoint(const Node& n) const {
+    for (int a = 0; a < 3; ++a) {
+      if (index_of(n.hi[a], side_m) < index[a] || index_of(n.lo[a], side_m) > index[a]) {
+        return true;
+      }
+    }
+    return false;
+  }
+  Eigen::Vector3d centre() const {
+    return {(static_cast<double>(index[0]) + 0.5) * side_m,
+            (static_cast<double>(index[1]) + 0.5) * side_m,
+            (static_cast<double>(index[2]) + 0.5) * side_m};
+  }
+};
+
+double sq_dist_d(const P3& p, const Eigen::Vector3d& c) {
+  const double dx = static_cast<double>(p[0]) - c.x();
+  const double dy = static_cast<double>(p[1]) - c.y();
+  const double dz = static_cast<double>(p[2]) - c.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/// Bounded max-heap of (squared distance, node) with an inline buffer for the usual small k.
+class KnnHeap {
+ public:
+  explicit KnnHeap(std::size_t k) : k_(k) {
+    if (k_ > inline_.size()) heap_vec_.reserve(k_);
+  }
+  bool full() const { return count_ == k_; }
+  float worst() const { return data()[0].first; }
+  void offer(float d2, std::uint32_t idx) {
+    Entry* d = data();
+    if (count_ < k_) {
+      if (k_ > inline_.size()) heap_vec_.emplace_back(d2, idx);
+      else inline_[count_] = {d2, idx};
+      ++count_;
+      d = data();
+      std::push_heap(d, d + count_);
+    } else if (d2 < d[0].first) {
+      std::pop_heap(d, d + count_);
+      d[count_ - 1] = {d2, idx};
+      std::push_heap(d, d + count_);
+    }
+  }
+  std::span<std::pair<float, std::uint32_t>> sorted() {
+    Entry* d = data();
+    std::sort_heap(d, d + count_);
+    return {d, count_};
+  }
+
+ private:
+  using Entry = std::pair<float, std::uint32_t>;
+  Entry* data() { return k_ > inline_.size() ? heap_vec_.data() : inline_.data(); }
+  const Entry* data() const { return k_ > inline_.size() ? heap_vec_.data() : inline_.data(); }
+  std::size_t k_;
+  std::size_t count_ = 0;
+  std::array<Entry, 16> inline_{};
+  std::vector<Entry> heap_vec_;
+};
+
+}  // namespace
+
+std::optional<std::string> IkdTreeParams::validate() const {
+  std::ostringstream msg;
+  if (!(delete_criterion > 0.0 && delete_criterion <= 1.0)) {
+    msg << "map.delete_criterion must be in (0, 1], got " << delete_criterion;
+  } else if (!(min_rebuild_size >= 1 && min_rebuild_size <= kMaxMinRebuildSize)) {
+    msg << "map.min_rebuild_size must be in [1, " << kMaxMinRebuildSize << "], got "
+        << min_rebuild_size;
+  } else if (!(balance_criterion >= 0.5 + 0.5 / static_cast<double>(min_rebuild_size) &&
+               balance_criterion < 1.0)) {
+    // A freshly built subtree of n > min_rebuild_size nodes puts floor(n/2) of n-1 on one side:
+    // below this bound the rebuild itself would violate the criterion.
+    msg << "map.balance_criterion must be in [0.5 + 0.5 / map.min_rebuild_size, 1) = ["
+        << 0.5 + 0.5 / static_cast<double>(min_rebuild_size) << ", 1), got "
+        << balance_criterion;
+  } else if (!(std::isfinite(downsample_voxel_m) && downsample_voxel_m > 0.0f)) {
+    msg << "map.downsample_voxel_m (mapping.filter_size_map) must be finite and > 0, got "
+        << downsample_voxel_m;
+  } else {
+    return std::nullopt;
+  }
+  return msg.str();
+}
+
+struct IkdTree::Impl {
+  IkdTreeParams params;
+  std::vector<Node> nodes;
+  std::vector<std::uint32_t> free_list;
+  std::uint32_t root = kNil;
+  std::size_t rebuilds = 0;
+  std::size_t rebuilt_points = 0;
+  std::vector<P3> scratch;  // writer-only buffer for rebuilds and voxel searches
+
+  /// What a writer visit hands back to the parent: the (possibly new) subtree root, and
+  /// whether that subtree violates the criteria and was left for an ancestor to rebuild.
+  struct Visit {
+    std::uint32_t root;
+    bool wants_rebuild;
+  };
+
+  // ---------------------------------------------------------------- node pool
+  std::uint32_t alloc(const P3& p, std::uint8_t axis) {
+    Node n;
+    n.p = p;
+    n.lo = p;
+    n.hi = p;
+    n.axis = axis;
+    if (!free_list.empty()) {
+      const std::uint32_t idx = free_list.back();
+      free_list.pop_back();
+      nodes[idx] = n;
+      return idx;
+    }
+    if (nodes.size() >= kNil) throw std::length_error("IkdTree: more than 2^32-1 nodes");
+    nodes.push_back(n);
+    return static_cast<std::uint32_t>(nodes.size() - 1);
+  }
+
+  // ---------------------------------------------------------------- lazy flags
+  /// Marks the whole subtree at idx with op; its children get it on the next writer visit.
+  void apply(std::uint32_t idx, Op op) {
+    Node& n = nodes[idx];
+    switch (op) {
+      case kNone:
+        return;
+      case kDelete:
+        n.flags |= kFlagDeleted;
+        n.invalid = n.size;
+        break;
+      case kDsDelete:
+        n.flags |= kFlagDeleted | kFlagDsDeleted;
+        n.invalid = n.size;
+        n.ds_invalid = n.size;
+        break;
+      case kRestore:
+        if (!n.ds_deleted()) n.flags &= static_cast<std::uint8_t>(~kFlagDeleted);
+        n.invalid = n.ds_invalid;
+        break;
+    }
+    n.set_pending(compose(n.pending(), op));
+  }
+
+  void push_down(std::uint32_t idx) {
+    const Op op = nodes[idx].pending();
+    if (op == kNone) return;
+    if (nodes[idx].left != kNil) apply(nodes[idx].left, op);
+    if (nodes[idx].right != kNil) apply(nodes[idx].right, op);
+    nodes[idx].set_pending(kNone);
+  }
+
+  /// Recomputes counters and AABB from the children (which carry no stale state here).
+  void pull_up(std::uint32_t idx) {
+    Node& n = nodes[idx];
+    n.size = 1;
+    n.invalid = n.deleted() ? 1 : 0;
+    n.ds_invalid = n.ds_deleted() ? 1 : 0;
+    n.lo = n.p;
+    n.hi = n.p;
+    for (const std::uint32_t c : {n.left, n.right}) {
+      if (c == kNil) continue;
+      const Node& ch = nodes[c];
+      n.size += ch.size;
+      n.invalid += ch.invalid;
+      n.ds_invalid += ch.ds_invalid;
+      for (int a = 0; a < 3; ++a) {
+        n.lo[a] = std::min(n.lo[a], ch.lo[a]);
+        n.hi[a] = std::max(n.hi[a], ch.hi[a]);
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- rebuild
+  bool violates(std::uint32_t idx) const {
+    const Node& n = nodes[idx];
+    if (n.size <= params.min_rebuild_size) return false;
+    const double size = n.size;
+    if (static_cast<double>(n.invalid) > params.delete_criterion * size) return true;
+    const double left = n.left == kNil ? 0.0 : nodes[n.left].size;
+    const double share = left / (size - 1.0);
+    return share > params.balance_criterion || share < 1.0 - params.balance_criterion;
+  }
+
+  /// Appends the valid points of the subtree (in order) and frees its nodes.
+  void collect_and_free(std::uint32_t idx, Op inherited, std::vector<P3>& out) {
+    if (idx == kNil) return;
+    const Node& n = nodes[idx];
+    const Op below = compose(n.pending(), inherited);
+    const std::uint32_t l = n.left;
+    const std::uint32_t r = n.right;
+    const bool valid = reader_point_valid(n, inherited);
+    const P3 p = n.p;
+    collect_and_free(l, below, out);
+    if (valid) out.push_back(p);
+    free_list.push_back(idx);
+    collect_and_free(r, below, out);
+  }
+
+  std::uint32_t build_range(P3* first, P3* last) {
+    if (first == last) return kNil;
+    P3 lo = *first;
+    P3 hi = *first;
+    for (const P3* it = first; it != last; ++it) {
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], (*it)[a]);
+        hi[a] = std::max(hi[a], (*it)[a]);
+      }
+    }
+    std::uint8_t axis = 0;
+    for (std::uint8_t a = 1; a < 3; ++a) {
+      if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+    }
+    P3* mid = first + (last - first) / 2;
+    std::nth_element(first, mid, last, [axis](const P3& a, const P3& b) {
+      return a[axis] < b[axis];
+    });
+    const std::uint32_t idx = alloc(*mid, axis);
+    const std::uint32_t l = build_range(first, mid);
+    const std::uint32_t r = build_range(mid + 1, last);
+    nodes[idx].left = l;
+    nodes[idx].right = r;
+    pull_up(idx);
+    return idx;
+  }
+
+  std::uint32_t rebuild(std::uint32_t idx) {
+    std::vector<P3> pts;
+    std::swap(pts, scratch);  // reuse capacity; nested use is impossible (rebuild is a leaf op)
+    pts.clear();
+    collect_and_free(idx, kNone, pts);
+    ++rebuilds;
+    rebuilt_points += pts.size();
+    const std::uint32_t r = build_range(pts.data(), pts.data() + pts.size());
+    std::swap(pts, scratch);
+    return r;
+  }
+
+  /// Ends a writer visit of idx after its children were visited: refresh, then either hand the
+  /// rebuild to the parent (this subtree violates) or rebuild the violating children here.
+  Visit finish(std::uint32_t idx, bool left_wants, bool right_wants) {
+    pull_up(idx);
+    if (violates(idx)) return {idx, true};
+    if (!left_wants && !right_wants) return {idx, false};
+    if (left_wants) nodes[idx].left = rebuild(nodes[idx].left);
+    if (right_wants) nodes[idx].right = rebuild(nodes[idx].right);
+    pull_up(idx);
+    return {idx, violates(idx)};
+  }
+
+  void finish_root(Visit v) {
+    root = v.wants_rebuild ? rebuild(v.root) : v.root;
+  }
+
+  // ---------------------------------------------------------------- writers
+  Visit insert(std::uint32_t idx, const P3& p, std::uint8_t axis_if_new) {
+    if (idx == kNil) return {alloc(p, axis_if_new), false};
+    push_down(idx);
+    const std::uint8_t axis = nodes[idx].axis;
+    const bool go_left = p[axis] < nodes[idx].p[axis];
+    const std::uint8_t next_axis = static_cast<std::uint8_t>((axis + 1) % 3);
+    const Visit c = insert(go_left ? nodes[idx].left : nodes[idx].right, p, next_axis);
+    (go_left ? nodes[idx].left : nodes[idx].right) = c.root;  // re-index: alloc may reallocate
+    return finish(idx, go_left && c.wants_rebuild, !go_left && c.wants_rebuild);
+  }
+
+  void insert_point(const P3& p) { finish_root(insert(root, p, 0)); }
+
+  /// Applies op to every point of the region; counts points whose validity changed.
+  template <typename Region>
+  Visit region_op(std::uint32_t idx, const Region& region, Op op, std::size_t& changed) {
+    if (idx == kNil) return {kNil, false};
+    Node& n = nodes[idx];
+    if (region.disjoint(n)) return {idx, false};
+    const bool nothing_to_do = (op == kRestore) ? n.invalid == n.ds_invalid : n.invalid == n.size;
+    if (nothing_to_do && op != kDsDelete) return {idx, false};
+    if (op == kDsDelete && n.ds_invalid == n.size) return {idx, false};
+    if (region.covers(n)) {
+      changed += (op == kRestore) ? n.invalid - n.ds_invalid : n.size - n.invalid;
+      apply(idx, op);
+      return {idx, violates(idx)};
+    }
+    push_down(idx);
+    if (region.contains(nodes[idx].p)) {
+      Node& m = nodes[idx];
+      if (op == kRestore) {
+        if (m.deleted() && !m.ds_deleted()) {
+          m.flags &= static_cast<std::uint8_t>(~kFlagDeleted);
+          ++changed;
+        }
+      } else {
+        if (!m.deleted()) ++changed;
+        m.flags |= (op == kDsDelete) ? (kFlagDeleted | kFlagDsDeleted) : kFlagDeleted;
+      }
+    }
+    const Visit l = region_op(nodes[idx].left, region, op, changed);
+    nodes[idx].left = l.root;
+    const Visit r = region_op(nodes[idx].right, region, op, changed);
+    nodes[idx].right = r.root;
+    return finish(idx, l.wants_rebuild, r.wants_rebuild);
+  }
+
+  template <typename Region>
+  std::size_t region_op_root(const Region& region, Op op) {
+    std::size_t changed = 0;
+    finish_root(region_op(root, region, op, changed));
+    return changed;
+  }
+
+  /// On-tree downsampling of one point: see docs/map.md ("Downsample on insert").
+  bool insert_downsampled(const P3& p) {
+    const double side = params.downsample_voxel_m;
+    const Voxel voxel{Voxel::index_of(p, side), side};
+    scratch.clear();
+    collect_region(root, kNone, voxel, scratch);
+    if (scratch.empty()) {
+      insert_point(p);
+      return true;
+    }
+    const Eigen::Vector3d c = voxel.centre();
+    std::size_t best = 0;
+    double best_d2 = sq_dist_d(scratch[0], c);
+    for (std::size_t i = 1; i < scratch.size(); ++i) {
+      const double d2 = sq_dist_d(scratch[i], c);
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    const bool new_wins = sq_dist_d(p, c) < best_d2;  // ties keep the existing point
+    if (!new_wins && scratch.size() == 1) return false;
+    const P3 winner = new_wins ? p : scratch[best];
+    region_op_root(voxel, kDsDelete);
+    insert_point(winner);
+    return new_wins;
+  }
+
+  // ---------------------------------------------------------------- readers
+  template <typename Region>
+  void collect_region(std::uint32_t idx, Op inherited, const Region& region,
+                      std::vector<P3>& out) const {
+    if (idx == kNil) return;
+    const Node& n = nodes[idx];
+    if (reader_subtree_empty(n, inherited) || region.disjoint(n)) return;
+    const Op below = compose(n.pending(), inherited);
+    collect_region(n.left, below, region, out);
+    if (reader_point_valid(n, inherited) && region.contains(n.p)) out.push_back(n.p);
+    collect_region(n.right, below, region, out);
+  }
+
+  template <typename Pred>
+  void collect_if(std::uint32_t idx, Op inherited, const Pred& pred,
+                  std::vector<Eigen::Vector3f>& out) const {
+    if (idx == kNil) return;
+    const Node& n = nodes[idx];
+    const Op below = compose(n.pending(), inherited);
+    collect_if(n.left, below, pred, out);
+    if (pred(n, inherited)) out.push_back(to_vec(n.p));
+    collect_if(n.right, below, pred, out);
+  }
+
+  void knn(std::uint32_t idx, Op inherited, const Eigen::Vector3f& q, float max_d2,
+           KnnHeap& heap) const {
+    const Node& n = nodes[idx];
+    if (reader_subtree_empty(n, inherited)) return;
+    if (reader_point_valid(n, inherited)) {
+      const float d2 = sq_dist(n.p, q);
+      if (d2 <= max_d2) heap.offer(d2, idx);
+    }
+    const Op below = compose(n.pending(), inherited);
+    float dl = std::numeric_limits<float>::infinity();
+    float dr = dl;
+    if (n.left != kNil) dl = box_sq_dist(nodes[n.left], q);
+    if (n.right != kNil) dr = box_sq_dist(nodes[n.right], q);
+    const bool left_first = dl <= dr;
+    const std::uint32_t first = left_first ? n.left : n.right;
+    const std::uint32_t second = left_first ? n.right : n.left;
+    const float d_first = left_first ? dl : dr;
+    const float d_second = left_first ? dr : dl;
+    if (first != kNil && d_first <= max_d2 && !(heap.full() && d_first >= heap.worst())) {
+      knn(first, below, q, max_d2, heap);
+    }
+    if (second != kNil && d_second <= max_d2 && !(heap.full() && d_second >= heap.worst())) {
+      knn(second, below, q, max_d2, heap);
+    }
+  }
+
+  std::size_t depth(std::uint32_t idx) const {
+    if (idx == kNil) return 0;
+    return 1 + std::max(depth(nodes[idx].left), depth(nodes[idx].right));
+  }
+};
+
+namespace {
+HalfOpenBox to_region(const Eigen::AlignedBox3f& box) {
+  return {to_p3(box.min()), to_p3(box.max())};
+}
+bool usable(const Eigen::AlignedBox3f& box) {
+  return !box.min().hasNaN() && !box.max().hasNaN() && !box.isEmpty();
+}
+}  // namespace
+
+IkdTree::IkdTree(const IkdTreeParams& params) : impl_(std::make_unique<Impl>()) {
+  if (const auto err = params.validate()) throw std::invalid_argument("IkdTree: " + *err);
+  impl_->params = params;
+}
+IkdTree::~IkdTree() = default;
+IkdTree::IkdTree(IkdTree&&) noexcept = default;
+IkdTree& IkdTree::operator=(IkdTree&&) noexcept = default;
+
+void IkdTree::build(std::span<const Eigen::Vector3f> points) {
+  Impl& m = *impl_;
+  m.nodes.clear();
+  m.free_list.clear();
+  m.root = kNil;
+  std::vector<P3> pts;
+  pts.reserve(points.size());
+  for (const auto& p : points) {
+    if (finite(p)) pts.push_back(to_p3(p));
+  }
+  m.nodes.reserve(pts.size());
+  m.root = m.build_range(pts.data(), pts.data() + pts.size());
+}
+
+std::size_t IkdTree::add_points(std::span<const Eigen::Vector3f> points, bool downsample) {
+  Impl& m = *impl_;
+  std::size_t inserted = 0;
+  for (const auto& p : points) {
+    if (!finite(p)) continue;
+    if (downsample) {
+      inserted += m.insert_downsampled(to_p3(p)) ? 1 : 0;
+    } else {
+      m.insert_point(to_p3(p));
+      ++inserted;
+    }
+  }
+  return inserted;
+}
+
+std::size_t IkdTree::delete_box(const Eigen::AlignedBox3f& box) {
+  return usable(box) ? impl_->region_op_root(to_region(box), kDelete) : 0;
+}
+
+std::size_t IkdTree::delete_points(std::span<const Eigen::Vector3f> points) {
+  std::size_t deleted = 0;
+  for (const auto& p : points) {
+    if (finite(p)) deleted += impl_->region_op_root(ExactPoint{to_p3(p)}, kDelete);
+  }
+  return deleted;
+}
+
+std::size_t IkdTree::restore_box(const Eigen::AlignedBox3f& box) {
+  return usable(box) ? impl_->region_op_root(to_region(box), kRestore) : 0;
+}
+
+void IkdTree::knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResult& out) const {
+  out.clear();
+  const Impl& m = *impl_;
+  if (k <= 0 || m.root == kNil || !finite(query) || std::isnan(max_dist_m)) return;
+  const float max_d2 =
+      max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
+  KnnHeap heap(static_cast<std::size_t>(k));
+  m.knn(m.root, kNone, query, max_d2, heap);
+  const auto found = heap.sorted();
+  out.points.reserve(found.size());
+  out.sq_dist_m2.reserve(found.size());
+  for (const auto& [d2, idx] : found) {
+    out.points.push_back(to_vec(m.nodes[idx].p));
+    out.sq_dist_m2.push_back(d2);
+  }
+}
+
+void IkdTree::box_search(const Eigen::AlignedBox3f& box,
+                         std::vector<Eigen::Vector3f>& out) const {
+  const Impl& m = *impl_;
+  if (!usable(box)) return;
+  std::vector<P3> found;
+  m.collect_region(m.root, kNone, to_region(box), found);
+  out.reserve(out.size() + found.size());
+  for (const auto& p : found) out.push_back(to_vec(p));
+}
+
+std::size_t IkdTree::size() const {
+  const Impl& m = *impl_;
+  return m.root == kNil ? 0 : m.nodes[m.root].size - m.nodes[m.root].invalid;
+}
+
+std::vector<Eigen::Vector3f> IkdTree::flatten() const {
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(size());
+  impl_->collect_if(impl_->root, kNone, reader_point_valid, out);
+  return out;
+}
+
+std::vector<Eigen::Vector3f> IkdTree::restorable_points() const {
+  std::vector<Eigen::Vector3f> out;
+  impl_->collect_if(impl_->root, kNone, reader_point_restorable, out);
+  return out;
+}
+
+IkdTreeStats IkdTree::stats() const {
+  const Impl& m = *impl_;
+  IkdTreeStats s;
+  s.valid_points = size();
+  s.stored_nodes = m.root == kNil ? 0 : m.nodes[m.root].size;
+  s.depth = m.depth(m.root);
+  s.rebuilds = m.rebuilds;
+  s.rebuilt_points = m.rebuilt_points;
+  s.memory_bytes = m.nodes.capacity() * sizeof(Node) +
+                   m.free_list.capacity() * sizeof(std::uint32_t) +
+                   m.scratch.capacity() * sizeof(P3);
+  return s;
+}
+
+const IkdTreeParams& IkdTree::params() const { return impl_->params; }
+
+}  // namespace frlio::map

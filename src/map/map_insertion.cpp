@@ -1,0 +1,83 @@
+// FAST-LIO's three map insertion cases (see docs/map.md, "Map insertion policy").
+#include "map/map_insertion.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace frlio::map {
+namespace {
+
+/// Voxel centre with the tree's own floor rule (double arithmetic on the float voxel side).
+Eigen::Vector3d voxel_centre(const Eigen::Vector3f& p, double side_m) {
+  Eigen::Vector3d c;
+  for (int a = 0; a < 3; ++a) {
+    c[a] = (std::floor(static_cast<double>(p[a]) / side_m) + 0.5) * side_m;
+  }
+  return c;
+}
+
+}  // namespace
+
+InsertionCase classify_insertion(const Eigen::Vector3f& p_w,
+                                 std::span<const Eigen::Vector3f> nearest,
+                                 const MapInsertionParams& params) {
+  if (!p_w.allFinite()) return InsertionCase::kInvalid;
+  if (nearest.empty()) return InsertionCase::kDownsampled;
+  const double side = params.voxel_m;
+  const Eigen::Vector3d c = voxel_centre(p_w, side);
+  const Eigen::Vector3d off = (nearest.front().cast<double>() - c).cwiseAbs();
+  if ((off.array() > 0.5 * side).all()) return InsertionCase::kPlain;
+  // Only a full neighbour set is trusted to say the voxel is already well represented.
+  const auto k = static_cast<std::size_t>(params.num_match_points);
+  if (nearest.size() >= k) {
+    const double own = (p_w.cast<double>() - c).squaredNorm();
+    for (std::size_t i = 0; i < k; ++i) {
+      if ((nearest[i].cast<double>() - c).squaredNorm() < own) return InsertionCase::kSkip;
+    }
+  }
+  return InsertionCase::kDownsampled;
+}
+
+void plan_map_insertion(std::span<const Eigen::Vector3f> points_w,
+                        std::span<const KnnResult> neighbours, const MapInsertionParams& params,
+                        bool initial_phase, MapInsertionPlan& out) {
+  if (points_w.size() != neighbours.size()) {
+    throw std::invalid_argument("plan_map_insertion: " + std::to_string(points_w.size()) +
+                                " points but " + std::to_string(neighbours.size()) +
+                                " neighbour lists");
+  }
+  if (!(params.voxel_m > 0.0f) || params.num_match_points < 1) {
+    throw std::invalid_argument("plan_map_insertion: voxel_m must be > 0 and num_match_points >= 1");
+  }
+  out.clear();
+  for (std::size_t i = 0; i < points_w.size(); ++i) {
+    const Eigen::Vector3f& p = points_w[i];
+    const InsertionCase c = initial_phase && p.allFinite()
+                                ? InsertionCase::kDownsampled
+                                : classify_insertion(p, neighbours[i].points, params);
+    switch (c) {
+      case InsertionCase::kDownsampled:
+        out.with_downsample.push_back(p);
+        break;
+      case InsertionCase::kPlain:
+        out.without_downsample.push_back(p);
+        break;
+      case InsertionCase::kSkip:
+        ++out.skipped;
+        break;
+      case InsertionCase::kInvalid:
+        ++out.invalid;
+        break;
+    }
+  }
+}
+
+MapInsertionCounts apply_map_insertion(IkdTree& tree, const MapInsertionPlan& plan) {
+  MapInsertionCounts counts;
+  counts.inserted_plain = tree.add_points(plan.without_downsample, false);
+  counts.inserted_downsampled = tree.add_points(plan.with_downsample, true);
+  return counts;
+}
+
+}  // namespace frlio::map

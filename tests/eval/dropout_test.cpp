@@ -1,0 +1,73 @@
+// Dropout drift, max error and re-convergence with a held (zero-order-hold) estimate.
+#include "eval/dropout.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_util.hpp"
+
+namespace frlio::eval {
+namespace {
+
+using testing::ns;
+using testing::pose;
+
+TEST(Dropout, DriftMaxAndReconvergence) {
+  // gt static at the origin (100 Hz). Estimate (200 Hz): 1 cm y-offset always; during the
+  // dropout [5, 6.5] s it drifts 0.1 m/s in x; from 6.7 s the drift is corrected.
+  std::vector<PoseSample> gt, est;
+  for (int k = 0; k <= 1000; ++k) gt.push_back(pose(k * 0.01, {0, 0, 0}));
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * 0.005;
+    double x = 0;
+    if (t > 5.0 + 1e-9 && t < 6.7 - 1e-9) x = 0.1 * (std::min(t, 6.5) - 5.0);
+    est.push_back(pose(t, {x, 0.01, 0}));
+  }
+  DropoutOptions options;
+  options.window = {ns(5.0), ns(6.5)};
+  const DropoutResult r = analyze_dropout(est, gt, options);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.error_at_start_m, 0.01, 1e-12);
+  EXPECT_NEAR(r.error_at_end_m, std::hypot(0.15, 0.01), 1e-9);
+  EXPECT_NEAR(r.drift_m, std::hypot(0.15, 0.01) - 0.01, 1e-9);
+  EXPECT_NEAR(r.drift_vector_m.x(), 0.15, 1e-9);
+  EXPECT_NEAR(r.max_error_in_window_m, std::hypot(0.15, 0.01), 1e-9);
+  EXPECT_NEAR(r.pre_level_m, 0.01, 1e-12);
+  ASSERT_TRUE(r.reconverge_s);
+  EXPECT_NEAR(*r.reconverge_s, 0.2, 1e-9);  // first gt stamp ≥ 6.5 s with error ≤ 2 cm: 6.7 s
+}
+
+TEST(Dropout, FrozenOutputIsHeldAgainstMovingGroundTruth) {
+  // gt moves 1 m/s in x; a baseline estimate stops publishing during [2, 3.5] s.
+  std::vector<PoseSample> gt, est;
+  for (int k = 0; k <= 600; ++k) gt.push_back(pose(k * 0.01, {k * 0.01, 0, 0}));
+  for (int k = 0; k <= 60; ++k) {
+    const double t = k * 0.1;
+    if (t > 2.0 + 1e-9 && t < 3.5 - 1e-9) continue;
+    est.push_back(pose(t, {t, 0, 0}));
+  }
+  DropoutOptions options;
+  options.window = {ns(2.0), ns(3.45)};
+  const DropoutResult r = analyze_dropout(est, gt, options);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.error_at_start_m, 0.0, 1e-12);
+  EXPECT_NEAR(r.error_at_end_m, 1.45, 1e-9);
+  EXPECT_NEAR(r.max_error_in_window_m, 1.45, 1e-9);
+  // Pre-level: between 10 Hz outputs the held error ramps 0..9 cm; it drops below 2·level at 3.5 s.
+  ASSERT_TRUE(r.reconverge_s);
+  EXPECT_NEAR(*r.reconverge_s, 0.05, 1e-9);
+}
+
+TEST(Dropout, NoEstimateBeforeTheWindowIsReportedNotThrown) {
+  const std::vector<PoseSample> gt = {pose(0, {0, 0, 0}), pose(10, {0, 0, 0})};
+  const std::vector<PoseSample> est = {pose(8, {0, 0, 0})};
+  DropoutOptions options;
+  options.window = {ns(1.0), ns(2.0)};
+  const DropoutResult r = analyze_dropout(est, gt, options);
+  EXPECT_FALSE(r.valid);
+  EXPECT_FALSE(r.problem.empty());
+  options.window = {ns(3.0), ns(2.0)};
+  EXPECT_THROW(analyze_dropout(est, gt, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace frlio::eval

@@ -1,0 +1,138 @@
+// End-to-end: the paper protocol on a synthetic flight, and the report outputs.
+#include "eval/evaluate.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "eval/report.hpp"
+#include "test_util.hpp"
+
+namespace frlio::eval {
+namespace {
+
+using testing::ns;
+using testing::pose;
+using testing::yaw;
+
+// Hover until 2 s, then a figure-eight with yaw; analytic so any stamp can be sampled.
+PoseSample flight(double t) {
+  const double s = std::max(0.0, t - 2.0);
+  const double ramp = std::min(1.0, s / 1.0);  // smooth-ish start
+  const Eigen::Vector3d p(1.5 * std::sin(0.8 * s) * ramp, 0.8 * std::sin(1.6 * s) * ramp,
+                          1.0 + 0.2 * std::sin(0.5 * s) * ramp);
+  return pose(t, p, yaw(0.3 * s));
+}
+
+struct Scenario {
+  GroundTruth gt;
+  Estimate est;
+  Eigen::Matrix3d R_est_gt;
+  Eigen::Vector3d t_est_gt;
+};
+
+// Estimate = T_est_gt · gt (an arbitrary world frame) until 9 s, then drifting 3 cm/s in x.
+Scenario make_scenario() {
+  Scenario sc;
+  sc.R_est_gt = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  sc.t_est_gt = Eigen::Vector3d(-2, 5, 0.5);
+  for (int k = 0; k <= 2000; ++k) sc.gt.poses.push_back(flight(k * 0.01));  // 100 Hz, 20 s
+  sc.est.label = "synthetic";
+  for (int k = 0; k <= 3990; ++k) {  // 200 Hz
+    const double t = k * 0.005;
+    PoseSample p = flight(t);
+    p.p_w_b = sc.R_est_gt * p.p_w_b + sc.t_est_gt;
+    p.q_w_b = Eigen::Quaterniond(sc.R_est_gt) * p.q_w_b;
+    if (t > 9.0) p.p_w_b += sc.R_est_gt * Eigen::Vector3d(0.03 * (t - 9.0), 0, 0);
+    sc.est.poses.push_back(p);
+  }
+  return sc;
+}
+
+TEST(Evaluate, OnsetWindowAlignmentRecoversTheFrameAndIgnoresLaterDrift) {
+  const Scenario sc = make_scenario();
+  const EvalReport report = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), EvalConfig{});
+  ASSERT_TRUE(report.onset.found);
+  // Speed exceeds 0.1 m/s shortly after 2 s (the ramp), well before 2.3 s.
+  EXPECT_GT(report.onset.t_ns, ns(2.0));
+  EXPECT_LT(report.onset.t_ns, ns(2.3));
+  ASSERT_EQ(report.estimates.size(), 1u);
+  const EstimateResult& r = report.estimates[0];
+  EXPECT_TRUE(r.alignment.transform.well_conditioned);
+  EXPECT_LT((r.alignment.transform.R - sc.R_est_gt.transpose()).norm(), 1e-6);
+  // Inside the window (≤ onset + 5 s < 9 s) the error is only gt interpolation error.
+  for (size_t k = 0; k < r.ate.t_ns.size(); ++k) {
+    if (r.ate.t_ns[k] < ns(8.9)) ASSERT_LT(r.ate.translation_error_m[k], 2e-3) << k;
+  }
+  // After 9 s the drift is 3 cm/s: at 19.95 s it is 0.3285 m.
+  EXPECT_NEAR(r.ate.translation_m.max, 0.03 * 10.95, 3e-3);
+  // RPE over 1 s: 3 cm for pairs after 9 s, ~0 before.
+  ASSERT_EQ(r.rpe.size(), 1u);
+  EXPECT_NEAR(r.rpe[0].translation_m.max, 0.03, 2e-3);
+  EXPECT_NEAR(r.header_intervals.mean_ms, 5.0, 1e-9);
+}
+
+TEST(Evaluate, WholeAndNoneAlignment) {
+  Scenario sc = make_scenario();
+  EvalConfig config;
+  config.align = AlignMode::kNone;
+  const EvalReport none = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), config);
+  EXPECT_GT(none.estimates[0].ate.translation_m.min, 1.0);  // the frames differ by metres
+  config.align = AlignMode::kWhole;
+  const EvalReport whole = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), config);
+  EXPECT_LT(whole.estimates[0].ate.translation_m.rmse, 0.1);
+}
+
+TEST(Evaluate, NoOverlapIsAWarningNotACrash) {
+  GroundTruth gt;
+  for (int k = 0; k < 100; ++k) gt.poses.push_back(pose(k * 0.01, {0, 0, 0}));
+  Estimate est;
+  est.label = "late";
+  for (int k = 0; k < 100; ++k) est.poses.push_back(pose(100 + k * 0.01, {0, 0, 0}));
+  const EvalReport report = evaluate(gt, std::span<const Estimate>(&est, 1), EvalConfig{});
+  EXPECT_EQ(report.estimates[0].associated, 0u);
+  EXPECT_FALSE(report.estimates[0].warnings.empty());
+  const std::string md = to_markdown(report);
+  EXPECT_NE(md.find("no estimate pose overlaps"), std::string::npos);
+}
+
+TEST(Evaluate, WritesJsonMarkdownAndPlotScripts) {
+  Scenario sc = make_scenario();
+  for (const auto& p : sc.est.poses) {
+    sc.est.velocity.push_back({p.t_ns, Eigen::Vector3d(0.1, 0, 0)});
+    sc.est.velocity_raw.push_back({p.t_ns, Eigen::Vector3d(0.2, 0, 0)});
+  }
+  EvalConfig config;
+  DropoutOptions dropout;
+  dropout.window = {ns(10.0), ns(11.5)};
+  config.dropouts.push_back(dropout);
+  const std::string dir = (std::filesystem::temp_directory_path() / "frlio_eval_outputs_test").string();
+  std::filesystem::remove_all(dir);
+  OutputOptions out;
+  out.dir = dir;
+  out.plot.run_gnuplot = false;  // gnuplot itself is exercised by the CLI smoke run
+  WrittenOutputs written;
+  const EvalReport report =
+      evaluate_and_write(sc.gt, std::span<const Estimate>(&sc.est, 1), config, out, &written);
+  std::ifstream json(written.json_path);
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"label\":\"synthetic\""), std::string::npos);
+  EXPECT_NE(text.find("\"rmse_m\":"), std::string::npos);
+  EXPECT_NE(text.find("\"filter_noise\""), std::string::npos);
+  EXPECT_NE(text.find("\"reconverge_s\""), std::string::npos);
+  ASSERT_TRUE(report.estimates[0].filter_noise);
+  EXPECT_NEAR(report.estimates[0].filter_noise->removed_std_mps.x(), 0.0, 1e-12);
+  std::vector<std::string> names;
+  for (const auto& s : written.plots.scripts) names.push_back(std::filesystem::path(s).filename());
+  for (const char* expected :
+       {"intervals.gp", "trajectory.gp", "ate_over_time.gp", "velocity.gp", "dropout1.gp"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/report.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/est0_intervals.dat"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace frlio::eval

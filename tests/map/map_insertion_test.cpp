@@ -1,0 +1,83 @@
+// FAST-LIO's map insertion cases on hand-built neighbourhoods (voxel 0.5 m, centre 0.25).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "map/map_insertion.hpp"
+
+namespace frlio::map {
+namespace {
+
+const MapInsertionParams kParams{0.5f, 5};
+const Eigen::Vector3f kPoint(0.1f, 0.1f, 0.1f);  // voxel (0,0,0), centre (0.25, 0.25, 0.25)
+
+TEST(MapInsertion, NoNeighboursInsertsDownsampled) {
+  EXPECT_EQ(classify_insertion(kPoint, {}, kParams), InsertionCase::kDownsampled);
+}
+
+TEST(MapInsertion, NearestOutsideVoxelOnEveryAxisInsertsPlain) {
+  const std::vector<Eigen::Vector3f> nn = {{0.76f, -0.26f, 0.76f}};  // offsets 0.51 > 0.25
+  EXPECT_EQ(classify_insertion(kPoint, nn, kParams), InsertionCase::kPlain);
+  // Inside the slab of the voxel on one axis (y offset 0.2 <= 0.25): not case 1.
+  const std::vector<Eigen::Vector3f> nn2 = {{0.76f, 0.45f, 0.76f}};
+  EXPECT_EQ(classify_insertion(kPoint, nn2, kParams), InsertionCase::kDownsampled);
+}
+
+TEST(MapInsertion, NeighbourCloserToCentreSkips) {
+  // The point is 0.15 sqrt(3) = 0.26 m from the centre; the 4th neighbour is 0.05 m from it.
+  std::vector<Eigen::Vector3f> nn = {{0.12f, 0.1f, 0.1f},
+                                     {0.0f, 0.1f, 0.1f},
+                                     {0.1f, 0.0f, 0.1f},
+                                     {0.25f, 0.25f, 0.3f},
+                                     {0.6f, 0.6f, 0.6f}};
+  EXPECT_EQ(classify_insertion(kPoint, nn, kParams), InsertionCase::kSkip);
+  // With fewer than num_match_points neighbours the skip test is not trusted.
+  nn.pop_back();
+  EXPECT_EQ(classify_insertion(kPoint, nn, kParams), InsertionCase::kDownsampled);
+}
+
+TEST(MapInsertion, AllNeighboursFartherFromCentreInsertsDownsampled) {
+  const std::vector<Eigen::Vector3f> nn = {
+      {0.05f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, {-0.1f, 0.1f, 0.1f}, {0.1f, -0.2f, 0.1f},
+      {0.4f, 0.4f, -0.1f}};
+  EXPECT_EQ(classify_insertion(kPoint, nn, kParams), InsertionCase::kDownsampled);
+}
+
+TEST(MapInsertion, NonFinitePointIsInvalid) {
+  const Eigen::Vector3f nan_p(std::nanf(""), 0, 0);
+  EXPECT_EQ(classify_insertion(nan_p, {}, kParams), InsertionCase::kInvalid);
+}
+
+TEST(MapInsertion, PlanSplitsBatchAndInitialPhaseDownsamplesAll) {
+  std::vector<Eigen::Vector3f> pts = {kPoint, kPoint, {std::nanf(""), 0, 0}};
+  std::vector<KnnResult> nn(3);
+  nn[0].points = {{0.76f, 0.76f, 0.76f}};                                    // plain
+  nn[1].points = std::vector<Eigen::Vector3f>(5, Eigen::Vector3f(0.25f, 0.25f, 0.25f));  // skip
+  MapInsertionPlan plan;
+  plan_map_insertion(pts, nn, kParams, false, plan);
+  EXPECT_EQ(plan.without_downsample.size(), 1u);
+  EXPECT_EQ(plan.with_downsample.size(), 0u);
+  EXPECT_EQ(plan.skipped, 1u);
+  EXPECT_EQ(plan.invalid, 1u);
+  plan_map_insertion(pts, nn, kParams, true, plan);
+  EXPECT_EQ(plan.with_downsample.size(), 2u);
+  EXPECT_EQ(plan.invalid, 1u);
+  nn.pop_back();
+  EXPECT_THROW(plan_map_insertion(pts, nn, kParams, false, plan), std::invalid_argument);
+}
+
+TEST(MapInsertion, ApplyInsertsIntoTree) {
+  IkdTreeParams tp;
+  tp.downsample_voxel_m = 0.5f;
+  IkdTree tree(tp);
+  MapInsertionPlan plan;
+  plan.without_downsample = {{5, 5, 5}};
+  plan.with_downsample = {{0.1f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}};
+  const auto counts = apply_map_insertion(tree, plan);
+  EXPECT_EQ(counts.inserted_plain, 1u);
+  EXPECT_EQ(counts.inserted_downsampled, 2u);  // (0.2) beats (0.1); 0.3f is farther than 0.2f
+  EXPECT_EQ(tree.size(), 2u);
+}
+
+}  // namespace
+}  // namespace frlio::map
