@@ -17,11 +17,13 @@ void check(std::span<const uint8_t> bytes) {
   T m{};
   const codec::DecodeResult r = codec::decode_cdr(bytes, m);
   if (!r.ok() && r.error != codec::DecodeError::kInconsistent) return;
-  const auto once = codec::encode_cdr(m, bytes[1] == 0 ? codec::Endian::kBig : codec::Endian::kLittle);
+  const auto once =
+      codec::encode_cdr(m, bytes[1] == 0 ? codec::Endian::kBig : codec::Endian::kLittle);
   T again{};
   const codec::DecodeResult r2 = codec::decode_cdr(once, again);
   if (!r2.ok() && r2.error != codec::DecodeError::kInconsistent) __builtin_trap();
-  const auto twice = codec::encode_cdr(again, bytes[1] == 0 ? codec::Endian::kBig : codec::Endian::kLittle);
+  const auto twice =
+      codec::encode_cdr(again, bytes[1] == 0 ? codec::Endian::kBig : codec::Endian::kLittle);
   if (once != twice) __builtin_trap();
 }
 

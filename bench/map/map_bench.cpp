@@ -63,8 +63,8 @@ Points sample_scene(std::size_t n, std::uint32_t seed) {
   Points pts(n);
   for (auto& p : pts) {
     const float pick = u01(rng) * total;
-    const auto i = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), pick) -
-                                            cum.begin());
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), pick) - cum.begin());
     const Rect& r = rects[std::min(i, rects.size() - 1)];
     p = r.origin + u01(rng) * r.a + u01(rng) * r.b +
         Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
@@ -165,6 +165,7 @@ void insert_bench(benchmark::State& state, bool downsample, float voxel_m) {
   } else {
     tree.build(map_pts);
   }
+  const std::size_t rebuilt_before = tree.stats().rebuilt_points;
   std::size_t batch = 0;
   std::size_t inserted = 0;
   for (auto _ : state) {
@@ -175,9 +176,16 @@ void insert_bench(benchmark::State& state, bool downsample, float voxel_m) {
   state.counters["kept_per_batch"] =
       static_cast<double>(inserted) / static_cast<double>(state.iterations());
   state.counters["map_points"] = static_cast<double>(tree.size());
+  state.counters["rebuilt_pts_per_pt"] =
+      static_cast<double>(tree.stats().rebuilt_points - rebuilt_before) /
+      static_cast<double>(state.iterations() * 2000);
 }
-void BM_IkdInsertPlain(benchmark::State& state) { insert_bench(state, false, 0.5f); }
-void BM_IkdInsertDownsample(benchmark::State& state) { insert_bench(state, true, 0.1f); }
+void BM_IkdInsertPlain(benchmark::State& state) {
+  insert_bench(state, false, 0.5f);
+}
+void BM_IkdInsertDownsample(benchmark::State& state) {
+  insert_bench(state, true, 0.1f);
+}
 
 /// A 1 m slab across the hall (~2.5% of the points), lazily deleted; rebuilds that the
 /// delete criterion triggers are part of the cost. The tree is rebuilt outside the timing.
@@ -265,11 +273,25 @@ BENCHMARK(BM_NanoflannBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMil
 #endif
 BENCHMARK(BM_BruteForceKnn)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkdBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IkdInsertPlain)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)->Iterations(25);
-BENCHMARK(BM_IkdInsertDownsample)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)->Iterations(25);
-BENCHMARK(BM_IkdDeleteBox)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_IkdInsertPlain)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(25);
+BENCHMARK(BM_IkdInsertDownsample)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(25);
+BENCHMARK(BM_IkdDeleteBox)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond)
     ->Iterations(20);
-BENCHMARK(BM_IkdDeleteFarSlab)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_IkdDeleteFarSlab)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMicrosecond)
     ->Iterations(10);
 
 BENCHMARK_MAIN();

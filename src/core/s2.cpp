@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/so3.hpp"
 
 namespace frlio::core::s2 {

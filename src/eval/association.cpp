@@ -40,8 +40,8 @@ std::optional<PoseSample> interpolate_pose(std::span<const PoseSample> gt, int64
   const PoseSample& a = gt[*k];
   if (a.t_ns == t_ns || *k + 1 >= gt.size()) return PoseSample{t_ns, a.p_w_b, a.q_w_b};
   const PoseSample& b = gt[*k + 1];
-  if (b.t_ns - a.t_ns > max_gap_ns) return std::nullopt;
   if (b.t_ns == t_ns) return PoseSample{t_ns, b.p_w_b, b.q_w_b};
+  if (b.t_ns - a.t_ns > max_gap_ns) return std::nullopt;
   const double s = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
   PoseSample out;
   out.t_ns = t_ns;
@@ -56,6 +56,7 @@ std::optional<Eigen::Vector3d> interpolate_vector(std::span<const int64_t> t_ns,
   const auto k = bracket(t_ns.size(), [&](size_t i) { return t_ns[i]; }, query_ns);
   if (!k) return std::nullopt;
   if (t_ns[*k] == query_ns || *k + 1 >= t_ns.size()) return values[*k];
+  if (t_ns[*k + 1] == query_ns) return values[*k + 1];
   if (t_ns[*k + 1] - t_ns[*k] > max_gap_ns) return std::nullopt;
   const double s =
       static_cast<double>(query_ns - t_ns[*k]) / static_cast<double>(t_ns[*k + 1] - t_ns[*k]);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "eval/statistics.hpp"
 
@@ -57,9 +58,19 @@ RpeResult compute_rpe(std::span<const PoseSample> est, std::span<const PoseSampl
   RpeResult out;
   out.delta_s = options.delta_s;
   const auto delta_ns = static_cast<int64_t>(std::llround(options.delta_s * 1e9));
-  const double tol_s = options.tolerance_s < 0 ? 0.1 * options.delta_s : options.tolerance_s;
-  const auto tol_ns = static_cast<int64_t>(std::llround(tol_s * 1e9));
   const size_t n = est.size();
+  int64_t tol_ns = static_cast<int64_t>(std::llround(options.tolerance_s * 1e9));
+  if (options.tolerance_s < 0) {
+    std::vector<int64_t> dt;
+    dt.reserve(n);
+    for (size_t k = 1; k < n; ++k) dt.push_back(est[k].t_ns - est[k - 1].t_ns);
+    if (!dt.empty()) {
+      std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
+      tol_ns = dt[dt.size() / 2] / 2 + 1000;  // + 1 µs for stamp rounding
+    } else {
+      tol_ns = 0;
+    }
+  }
   size_t j = 0;
   for (size_t i = 0; i < n;) {
     const int64_t target = est[i].t_ns + delta_ns;

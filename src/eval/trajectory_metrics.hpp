@@ -24,7 +24,8 @@ AteResult compute_ate(std::span<const PoseSample> est, std::span<const PoseSampl
 struct RpeOptions {
   double delta_s = 1.0;  ///< Δ of time between the two poses of a pair
   /// A pair (i, j) uses the j whose stamp is closest to t_i + Δ, kept when |t_j − t_i − Δ| ≤ tol.
-  /// Negative: 10 % of Δ.
+  /// Negative: half the median sample interval of the estimate (the closest sample is always
+  /// that near unless there is a gap or the trajectory ends), so pairs never silently shrink Δ.
   double tolerance_s = -1.0;
   /// false: consecutive, non-overlapping pairs (evo's default; next i = j). true: every i (evo
   /// --all_pairs).

@@ -57,8 +57,12 @@ static_assert(sizeof(Node) <= 64, "keep nodes memory-lean");
 
 using P3 = std::array<float, 3>;
 
-P3 to_p3(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3f to_vec(const P3& p) { return {p[0], p[1], p[2]}; }
+P3 to_p3(const Eigen::Vector3f& v) {
+  return {v.x(), v.y(), v.z()};
+}
+Eigen::Vector3f to_vec(const P3& p) {
+  return {p[0], p[1], p[2]};
+}
 
 float sq_dist(const P3& a, const Eigen::Vector3f& q) {
   const float dx = a[0] - q.x();
@@ -83,7 +87,9 @@ float box_sq_dist(const Node& n, const Eigen::Vector3f& q) {
   return d2;
 }
 
-bool finite(const Eigen::Vector3f& p) { return p.allFinite(); }
+bool finite(const Eigen::Vector3f& p) {
+  return p.allFinite();
+}
 
 /// Effective state of a node for readers, given the composed pending op of its ancestors.
 bool reader_point_valid(const Node& n, Op inherited) {
@@ -205,8 +211,10 @@ class KnnHeap {
   void offer(float d2, std::uint32_t idx) {
     Entry* d = data();
     if (count_ < k_) {
-      if (k_ > inline_.size()) heap_vec_.emplace_back(d2, idx);
-      else inline_[count_] = {d2, idx};
+      if (k_ > inline_.size())
+        heap_vec_.emplace_back(d2, idx);
+      else
+        inline_[count_] = {d2, idx};
       ++count_;
       d = data();
       std::push_heap(d, d + count_);
@@ -246,8 +254,7 @@ std::optional<std::string> IkdTreeParams::validate() const {
     // A freshly built subtree of n > min_rebuild_size nodes puts floor(n/2) of n-1 on one side:
     // below this bound the rebuild itself would violate the criterion.
     msg << "map.balance_criterion must be in [0.5 + 0.5 / map.min_rebuild_size, 1) = ["
-        << 0.5 + 0.5 / static_cast<double>(min_rebuild_size) << ", 1), got "
-        << balance_criterion;
+        << 0.5 + 0.5 / static_cast<double>(min_rebuild_size) << ", 1), got " << balance_criterion;
   } else if (!(std::isfinite(downsample_voxel_m) && downsample_voxel_m > 0.0f)) {
     msg << "map.downsample_voxel_m (mapping.filter_size_map) must be finite and > 0, got "
         << downsample_voxel_m;
@@ -385,9 +392,8 @@ struct IkdTree::Impl {
       if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
     }
     P3* mid = first + (last - first) / 2;
-    std::nth_element(first, mid, last, [axis](const P3& a, const P3& b) {
-      return a[axis] < b[axis];
-    });
+    std::nth_element(first, mid, last,
+                     [axis](const P3& a, const P3& b) { return a[axis] < b[axis]; });
     const std::uint32_t idx = alloc(*mid, axis);
     const std::uint32_t l = build_range(first, mid);
     const std::uint32_t r = build_range(mid + 1, last);
@@ -421,9 +427,7 @@ struct IkdTree::Impl {
     return {idx, violates(idx)};
   }
 
-  void finish_root(Visit v) {
-    root = v.wants_rebuild ? rebuild(v.root) : v.root;
-  }
+  void finish_root(Visit v) { root = v.wants_rebuild ? rebuild(v.root) : v.root; }
 
   // ---------------------------------------------------------------- writers
   Visit insert(std::uint32_t idx, const P3& p, std::uint8_t axis_if_new) {
@@ -432,8 +436,20 @@ struct IkdTree::Impl {
     const std::uint8_t axis = nodes[idx].axis;
     const bool go_left = p[axis] < nodes[idx].p[axis];
     const std::uint8_t next_axis = static_cast<std::uint8_t>((axis + 1) % 3);
+    const std::size_t rebuilds_before = rebuilds;
     const Visit c = insert(go_left ? nodes[idx].left : nodes[idx].right, p, next_axis);
     (go_left ? nodes[idx].left : nodes[idx].right) = c.root;  // re-index: alloc may reallocate
+    if (!c.wants_rebuild && rebuilds == rebuilds_before) {
+      // Nothing below was re-laid: the subtree gained exactly one valid point, so update in
+      // place instead of re-reading both children (saves a cache miss per level).
+      Node& n = nodes[idx];
+      ++n.size;
+      for (int a = 0; a < 3; ++a) {
+        n.lo[a] = std::min(n.lo[a], p[a]);
+        n.hi[a] = std::max(n.hi[a], p[a]);
+      }
+      return {idx, violates(idx)};
+    }
     return finish(idx, go_left && c.wants_rebuild, !go_left && c.wants_rebuild);
   }
 
@@ -643,8 +659,7 @@ void IkdTree::knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResu
   }
 }
 
-void IkdTree::box_search(const Eigen::AlignedBox3f& box,
-                         std::vector<Eigen::Vector3f>& out) const {
+void IkdTree::box_search(const Eigen::AlignedBox3f& box, std::vector<Eigen::Vector3f>& out) const {
   const Impl& m = *impl_;
   if (!usable(box)) return;
   std::vector<P3> found;
@@ -685,6 +700,8 @@ IkdTreeStats IkdTree::stats() const {
   return s;
 }
 
-const IkdTreeParams& IkdTree::params() const { return impl_->params; }
+const IkdTreeParams& IkdTree::params() const {
+  return impl_->params;
+}
 
 }  // namespace frlio::map

@@ -19,9 +19,9 @@
 namespace frlio::map {
 
 struct IkdTreeParams {
-  double delete_criterion = 0.5;   ///< rebuild when invalid/size exceeds this (α_del)
-  double balance_criterion = 0.6;  ///< rebuild when a side holds more than this share (α_bal)
-  float downsample_voxel_m = 0.5f; ///< voxel side for add_points(..., downsample = true)
+  double delete_criterion = 0.5;    ///< rebuild when invalid/size exceeds this (α_del)
+  double balance_criterion = 0.6;   ///< rebuild when a side holds more than this share (α_bal)
+  float downsample_voxel_m = 0.5f;  ///< voxel side for add_points(..., downsample = true)
   std::size_t min_rebuild_size = 10;
 
   /// Largest accepted min_rebuild_size: bounds the depth (and the recursion) of the tree.
@@ -43,12 +43,12 @@ struct KnnResult {
 
 /// Shape statistics (tests, benchmarks, logging).
 struct IkdTreeStats {
-  std::size_t valid_points = 0;      ///< size()
-  std::size_t stored_nodes = 0;      ///< nodes in the tree, lazily deleted ones included
-  std::size_t depth = 0;             ///< longest root-to-leaf path in nodes (0: empty)
-  std::size_t rebuilds = 0;          ///< partial rebuilds since construction
-  std::size_t rebuilt_points = 0;    ///< points re-laid by those rebuilds
-  std::size_t memory_bytes = 0;      ///< heap held by the node pool and scratch buffers
+  std::size_t valid_points = 0;    ///< size()
+  std::size_t stored_nodes = 0;    ///< nodes in the tree, lazily deleted ones included
+  std::size_t depth = 0;           ///< longest root-to-leaf path in nodes (0: empty)
+  std::size_t rebuilds = 0;        ///< partial rebuilds since construction
+  std::size_t rebuilt_points = 0;  ///< points re-laid by those rebuilds
+  std::size_t memory_bytes = 0;    ///< heap held by the node pool and scratch buffers
 };
 
 /// Every operation is deterministic: the same sequence of calls gives the same tree and the

@@ -36,9 +36,9 @@ double LocalMap::trigger_distance_m() const {
 
 double LocalMap::move_distance_m() const {
   const double d = params_.det_range_m;
-  return std::max((params_.cube_side_length_m - 2.0 * LocalMapParams::kMoveThreshold * d) * 0.5 *
-                      0.9,
-                  d * (LocalMapParams::kMoveThreshold - 1.0));
+  return std::max(
+      (params_.cube_side_length_m - 2.0 * LocalMapParams::kMoveThreshold * d) * 0.5 * 0.9,
+      d * (LocalMapParams::kMoveThreshold - 1.0));
 }
 
 LocalMapUpdate LocalMap::update(const Eigen::Vector3d& p_w_l_m) {

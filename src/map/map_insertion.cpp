@@ -48,7 +48,8 @@ void plan_map_insertion(std::span<const Eigen::Vector3f> points_w,
                                 " neighbour lists");
   }
   if (!(params.voxel_m > 0.0f) || params.num_match_points < 1) {
-    throw std::invalid_argument("plan_map_insertion: voxel_m must be > 0 and num_match_points >= 1");
+    throw std::invalid_argument(
+        "plan_map_insertion: voxel_m must be > 0 and num_match_points >= 1");
   }
   out.clear();
   for (std::size_t i = 0; i < points_w.size(); ++i) {

@@ -104,7 +104,7 @@ bool intersect_cylinder(const Primitive& p, const Eigen::Vector3d& o, const Eige
       for (double tc : {(-b - sq) / a, (-b + sq) / a}) {
         if (tc > min_t && tc < best && std::abs(oa + tc * da) <= p.half_length_m) {
           best = tc;
-          best_n = (op + tc * dp) / p.radius_m;
+          best_n = (op + tc * dp).normalized();
         }
       }
     }

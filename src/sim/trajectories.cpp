@@ -31,6 +31,13 @@ ProfileTerm sine(double amp, double omega, double phase, std::vector<Env> envelo
   return t;
 }
 
+// Sine whose phase speeds up from rest over the blend (time warp): |velocity| ≤ amp·omega.
+ProfileTerm warped(double amp, double omega, double phase) {
+  ProfileTerm t = sine(amp, omega, phase, {});
+  t.warp_duration_s = kBlendDuration_s;
+  return t;
+}
+
 ProfileTerm step(double amp, double t_start, double duration) {
   ProfileTerm t = constant(amp);
   t.envelopes = {Env{t_start, duration, true}};
@@ -61,14 +68,21 @@ struct Builder {
   }
 };
 
-const std::vector<Env> kBlend = {Env{kStaticDuration_s, kBlendDuration_s, true}};
-
-// Small wander shared by hover-like phases: incommensurate low frequencies.
-void add_drift(Builder& b, std::vector<Env> env, double scale) {
-  b.add(0, sine(scale * 0.08, 2 * kPi * 0.13, 0.0, env));
-  b.add(1, sine(scale * 0.06, 2 * kPi * 0.17, 1.0, env));
-  b.add(2, sine(scale * 0.04, 2 * kPi * 0.23, 2.0, env));
-  b.yaw.terms.push_back(sine(scale * 0.10, 2 * kPi * 0.07, 0.5, env));
+// Small wander shared by hover-like phases: incommensurate low frequencies. Started from rest by
+// the time warp, or (env non-empty) faded in and out by amplitude envelopes.
+void add_drift(Builder& b, const std::vector<Env>& env, double scale) {
+  const double amp[4] = {0.08 * scale, 0.06 * scale, 0.04 * scale, 0.10 * scale};
+  const double freq[4] = {0.13, 0.17, 0.23, 0.07};
+  const double phase[4] = {0.0, 1.0, 2.0, 0.5};
+  for (int k = 0; k < 4; ++k) {
+    ProfileTerm t = env.empty() ? warped(amp[k], 2 * kPi * freq[k], phase[k])
+                                : sine(amp[k], 2 * kPi * freq[k], phase[k], env);
+    if (k < 3) {
+      b.add(k, std::move(t));
+    } else {
+      b.yaw.terms.push_back(std::move(t));
+    }
+  }
 }
 
 }  // namespace
@@ -81,26 +95,26 @@ Trajectory make_trajectory(const std::string& name, const FlightVolume& volume, 
   Builder b(volume);
   const double hz = volume.half_extent_m.z();
   if (name == "hover") {
-    add_drift(b, kBlend, 1.0);
+    add_drift(b, {}, 1.0);
   } else if (name == "figure8") {
     // Lemniscate-like: peak speed ≈ sqrt((Aω)² + (2Bω)²) = 1.7 m/s with A = 2, B = 1, ω = 0.6.
     const double w = 0.6;
-    b.add(0, sine(std::min(2.0, b.major()), w, 0.0, kBlend));
-    b.add(1, sine(std::min(1.0, b.minor()), 2 * w, 0.0, kBlend));
-    b.add(2, sine(std::min(0.25, hz), 0.5 * w, 0.0, kBlend));
-    b.yaw.terms.push_back(sine(0.5, 0.3, 0.0, kBlend));
+    b.add(0, warped(std::min(2.0, b.major()), w, 0.0));
+    b.add(1, warped(std::min(1.0, b.minor()), 2 * w, 0.0));
+    b.add(2, warped(std::min(0.25, hz), 0.5 * w, 0.0));
+    b.yaw.terms.push_back(warped(0.5, 0.3, 0.0));
   } else if (name == "yaw_sweep") {
     // ψ = π sin(t'): up to ±180 °/s at the centre of each sweep.
-    add_drift(b, kBlend, 0.5);
-    b.yaw.terms.push_back(sine(kPi, 1.0, 0.0, kBlend));
+    add_drift(b, {}, 0.5);
+    b.yaw.terms.push_back(warped(kPi, 1.0, 0.0));
   } else if (name == "aggressive") {
     // 3 m/s through the centre, Aω² = 5.55 m/s² → ≈ 30° tilt at the ends.
     const double w = 1.85;
     const double a_major = std::min(3.0 / w, b.major());
-    b.add(0, sine(a_major, w, 0.0, kBlend));
-    b.add(1, sine(std::min(0.25, b.minor()), 2 * w, 0.0, kBlend));
-    b.add(2, sine(std::min(0.2, hz), 0.5 * w, 0.3, kBlend));
-    b.yaw.terms.push_back(sine(0.3, 0.5, 0.0, kBlend));
+    b.add(0, warped(a_major, w, 0.0));
+    b.add(1, warped(std::min(0.25, b.minor()), 2 * w, 0.0));
+    b.add(2, warped(std::min(0.2, hz), 0.5 * w, 0.3));
+    b.yaw.terms.push_back(warped(0.3, 0.5, 0.0));
   } else if (name == "takeoff_land") {
     constexpr double kUp = 3.0, kDown = 3.5;
     const double t_up = kStaticDuration_s;

@@ -52,21 +52,48 @@ Jet smoothstep_jet(double t_s, double t_start_s, double duration_s) {
   return r;
 }
 
+Jet time_warp_jet(double t_s, double t_start_s, double duration_s) {
+  const double u = (t_s - t_start_s) / duration_s;
+  if (u <= 0.0) return {0, 0, 0, 0, 0};
+  if (u >= 1.0) return {t_s - t_start_s - 0.5 * duration_s, 1, 0, 0, 0};
+  // ∫₀ᵘ S = Σ c_k u^(k+1)/(k+1) (times the duration); the derivatives are the smooth step's.
+  constexpr double c[10] = {0, 0, 0, 0, 0, 126, -420, 540, -315, 70};
+  double integral = 0;
+  for (int k = 9; k >= 5; --k) integral = integral * u + c[k] / (k + 1);
+  integral *= std::pow(u, 6);
+  const Jet s = smoothstep_jet(t_s, t_start_s, duration_s);
+  return {duration_s * integral, s[0], s[1], s[2], s[3]};
+}
+
 Jet Profile::eval(double t_s, int max_order) const {
   Jet total{};
   for (const auto& term : terms) {
-    Jet w{};
+    Jet w_jet{};
     if (term.wave == ProfileTerm::Wave::kConstant) {
-      w = {term.amp, 0, 0, 0, 0};
+      w_jet = {term.amp, 0, 0, 0, 0};
     } else {
-      const double th = term.omega_rad_s * (t_s - term.t_ref_s) + term.phase_rad;
-      const double s = std::sin(th), c = std::cos(th);
-      // k-th derivative: amp ω^k sin(θ + kπ/2): s, c, -s, -c, s.
-      const double sgn[5] = {s, c, -s, -c, s};
-      double wk = term.amp;
-      for (int k = 0; k <= max_order; ++k) {
-        w[k] = wk * sgn[k];
-        wk *= term.omega_rad_s;
+      if (term.warp_duration_s > 0) {
+        // sin(θ(t)) with θ = ω τ(t) + phase, by Faà di Bruno up to order 4.
+        const Jet tau = time_warp_jet(t_s, term.t_ref_s, term.warp_duration_s);
+        const double w = term.omega_rad_s;
+        const double p1 = w * tau[1], p2 = w * tau[2], p3 = w * tau[3], p4 = w * tau[4];
+        const double th = w * tau[0] + term.phase_rad;
+        const double s = std::sin(th), c = std::cos(th);
+        const double a = term.amp;
+        w_jet = {a * s, a * c * p1, a * (-s * p1 * p1 + c * p2),
+                 a * (-c * p1 * p1 * p1 - 3 * s * p1 * p2 + c * p3),
+                 a * (s * p1 * p1 * p1 * p1 - 6 * c * p1 * p1 * p2 - 3 * s * p2 * p2 - 4 * s * p1 * p3 +
+                      c * p4)};
+      } else {
+        const double th = term.omega_rad_s * (t_s - term.t_ref_s) + term.phase_rad;
+        const double s = std::sin(th), c = std::cos(th);
+        // k-th derivative: amp ω^k sin(θ + kπ/2): s, c, -s, -c, s.
+        const double sgn[5] = {s, c, -s, -c, s};
+        double wk = term.amp;
+        for (int k = 0; k <= max_order; ++k) {
+          w_jet[k] = wk * sgn[k];
+          wk *= term.omega_rad_s;
+        }
       }
     }
     for (const auto& e : term.envelopes) {
@@ -75,9 +102,9 @@ Jet Profile::eval(double t_s, int max_order) const {
         env[0] = 1.0 - env[0];
         for (int k = 1; k <= 4; ++k) env[k] = -env[k];
       }
-      w = mul(w, env, max_order);
+      w_jet = mul(w_jet, env, max_order);
     }
-    for (int k = 0; k <= max_order; ++k) total[k] += w[k];
+    for (int k = 0; k <= max_order; ++k) total[k] += w_jet[k];
   }
   return total;
 }

@@ -41,7 +41,13 @@ using Jet = std::array<double, 5>;
 /// (first four derivatives vanish at both ends).
 Jet smoothstep_jet(double t_s, double t_start_s, double duration_s);
 
-/// One term of a scalar profile: amp · wave(t) · Π envelopes(t).
+/// Smooth time warp τ(t) = ∫ S: 0 before t_start, then speeds up with the smooth step to rate 1
+/// (τ = t − t_start − duration/2 after the blend). Derivatives to order 4.
+Jet time_warp_jet(double t_s, double t_start_s, double duration_s);
+
+/// One term of a scalar profile: amp · wave(t) · Π envelopes(t). A sine's phase is
+/// θ = ω τ(t) + phase with τ the time warp starting at t_ref (when warp_duration_s > 0: the motion
+/// starts from rest with speed ≤ amp·ω throughout) or τ = t − t_ref.
 struct ProfileTerm {
   enum class Wave { kConstant, kSine };
   struct Envelope {
@@ -54,6 +60,7 @@ struct ProfileTerm {
   double omega_rad_s = 0.0;  ///< sine: sin(omega (t − t_ref) + phase)
   double phase_rad = 0.0;
   double t_ref_s = 0.0;
+  double warp_duration_s = 0.0;
   std::vector<Envelope> envelopes;
 };
 

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "core/nav_state.hpp"

@@ -104,7 +104,6 @@ LidarScan make_scan(const TrajectoryFn& traj, double t_start_s, const SyntheticC
   scan.start_ns = cfg.t0_ns + static_cast<int64_t>(std::llround(t_start_s * 1e9));
   const int64_t period_ns = static_cast<int64_t>(std::llround(cfg.scan_period_s * 1e9));
   scan.end_ns = scan.start_ns + period_ns;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
   const double el_lo = -7.0 * M_PI / 180.0, el_hi = 52.0 * M_PI / 180.0;
   for (int i = 0; i < n; ++i) {
     // Point 0 at the scan start, the last one exactly at scan end.
@@ -114,8 +113,9 @@ LidarScan make_scan(const TrajectoryFn& traj, double t_start_s, const SyntheticC
     const Eigen::Matrix3d R_w_l = pose.R_w_i * cfg.R_i_l;
     const Eigen::Vector3d t_w_l = pose.R_w_i * cfg.t_i_l + pose.p_w_i;
     const double k = double(i + scan_index * n);
-    const double az = std::fmod(k * golden, 2.0 * M_PI);
-    const double frac = std::fmod(k * 0.61803398875, 1.0);
+    // R2 low-discrepancy sequence (plastic number): fills the field of view in 2-D.
+    const double az = 2.0 * M_PI * std::fmod(0.5 + k * 0.7548776662466927, 1.0);
+    const double frac = std::fmod(0.5 + k * 0.5698402909980532, 1.0);
     const double el = el_lo + (el_hi - el_lo) * frac;
     const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     const Eigen::Vector3d d_w = R_w_l * d_l;

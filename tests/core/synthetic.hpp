@@ -42,7 +42,7 @@ struct SyntheticConfig {
 std::vector<ImuSample> make_imu(const TrajectoryFn& traj, double duration_s,
                                 const SyntheticConfig& cfg);
 /// One scan over [t_start, t_start + period): points in the LiDAR frame at their own time,
-/// Mid-360-like field of view (360° × [−7°, 52°]) on a golden-angle pattern.
+/// Mid-360-like field of view (360° × [−7°, 52°]) on a low-discrepancy pattern.
 LidarScan make_scan(const TrajectoryFn& traj, double t_start_s, const SyntheticConfig& cfg,
                     int scan_index);
 

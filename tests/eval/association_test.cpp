@@ -63,6 +63,7 @@ TEST(Association, TimeOffsetAndExtrinsic) {
   const std::vector<PoseSample> est = {pose(0.4, {5, 5, 5}, yaw(-M_PI / 2))};
   AssociationOptions options;
   options.time_offset_ns = ns(0.1);
+  options.max_gap_ns = ns(2.0);
   Eigen::Isometry3d T_e_b = Eigen::Isometry3d::Identity();
   T_e_b.linear() = yaw(M_PI / 2).toRotationMatrix();
   T_e_b.translation() = Eigen::Vector3d(0, 1, 0);

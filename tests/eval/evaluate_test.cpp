@@ -37,7 +37,8 @@ Scenario make_scenario() {
   Scenario sc;
   sc.R_est_gt = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
   sc.t_est_gt = Eigen::Vector3d(-2, 5, 0.5);
-  for (int k = 0; k <= 2000; ++k) sc.gt.poses.push_back(flight(k * 0.01));  // 100 Hz, 20 s
+  // Same 200 Hz stamps as the estimate, so association is exact and so is the alignment.
+  for (int k = 0; k <= 4000; ++k) sc.gt.poses.push_back(flight(k * 0.005));
   sc.est.label = "synthetic";
   for (int k = 0; k <= 3990; ++k) {  // 200 Hz
     const double t = k * 0.005;
@@ -60,16 +61,20 @@ TEST(Evaluate, OnsetWindowAlignmentRecoversTheFrameAndIgnoresLaterDrift) {
   ASSERT_EQ(report.estimates.size(), 1u);
   const EstimateResult& r = report.estimates[0];
   EXPECT_TRUE(r.alignment.transform.well_conditioned);
-  EXPECT_LT((r.alignment.transform.R - sc.R_est_gt.transpose()).norm(), 1e-6);
-  // Inside the window (≤ onset + 5 s < 9 s) the error is only gt interpolation error.
+  EXPECT_LT((r.alignment.transform.R - sc.R_est_gt.transpose()).norm(), 1e-9);
+  EXPECT_LT((r.alignment.transform.t + sc.R_est_gt.transpose() * sc.t_est_gt).norm(), 1e-9);
+  // Up to 9 s (past the window end, onset + 5 s) the estimate is exact.
   for (size_t k = 0; k < r.ate.t_ns.size(); ++k) {
-    if (r.ate.t_ns[k] < ns(8.9)) ASSERT_LT(r.ate.translation_error_m[k], 2e-3) << k;
+    if (r.ate.t_ns[k] <= ns(9.0)) {
+      ASSERT_LT(r.ate.translation_error_m[k], 1e-9) << k;
+    }
   }
   // After 9 s the drift is 3 cm/s: at 19.95 s it is 0.3285 m.
-  EXPECT_NEAR(r.ate.translation_m.max, 0.03 * 10.95, 3e-3);
-  // RPE over 1 s: 3 cm for pairs after 9 s, ~0 before.
+  EXPECT_NEAR(r.ate.translation_m.max, 0.03 * 10.95, 1e-9);
+  // RPE over 1 s: exactly 3 cm for pairs wholly after 9 s, 0 before.
   ASSERT_EQ(r.rpe.size(), 1u);
-  EXPECT_NEAR(r.rpe[0].translation_m.max, 0.03, 2e-3);
+  EXPECT_NEAR(r.rpe[0].translation_m.max, 0.03, 1e-9);
+  EXPECT_NEAR(r.rpe[0].translation_m.min, 0.0, 1e-9);
   EXPECT_NEAR(r.header_intervals.mean_ms, 5.0, 1e-9);
 }
 
@@ -81,7 +86,11 @@ TEST(Evaluate, WholeAndNoneAlignment) {
   EXPECT_GT(none.estimates[0].ate.translation_m.min, 1.0);  // the frames differ by metres
   config.align = AlignMode::kWhole;
   const EvalReport whole = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), config);
-  EXPECT_LT(whole.estimates[0].ate.translation_m.rmse, 0.1);
+  config.align = AlignMode::kOnsetWindow;
+  const EvalReport onset = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), config);
+  // Whole-trajectory alignment minimises the summed squared error over all pairs, so no other
+  // rigid transform (the onset-window one included) can give a lower RMSE.
+  EXPECT_LE(whole.estimates[0].ate.translation_m.rmse, onset.estimates[0].ate.translation_m.rmse);
 }
 
 TEST(Evaluate, NoOverlapIsAWarningNotACrash) {

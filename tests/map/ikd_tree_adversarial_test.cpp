@@ -43,8 +43,7 @@ std::vector<Eigen::Vector3f> lattice(const Eigen::Vector3f& origin, float step, 
   for (int x = 0; x < nx; ++x) {
     for (int y = 0; y < ny; ++y) {
       for (int z = 0; z < nz; ++z) {
-        pts.push_back(origin + step * Eigen::Vector3f(static_cast<float>(x),
-                                                      static_cast<float>(y),
+        pts.push_back(origin + step * Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y),
                                                       static_cast<float>(z)));
       }
     }
@@ -56,8 +55,8 @@ TEST(IkdTreeAdversarial, ManyDuplicates) {
   std::vector<Eigen::Vector3f> pts(3000, Eigen::Vector3f(1, 1, 1));
   for (int i = 0; i < 300; ++i) pts.emplace_back(static_cast<float>(i % 3), 0.0f, 2.0f);
   const std::vector<Eigen::Vector3f> queries = {{1, 1, 1}, {0, 0, 2}, {1.5f, 0.5f, 1.5f}};
-  exercise(pts, queries, Eigen::AlignedBox3f(Eigen::Vector3f(0, -1, 1.5f),
-                                             Eigen::Vector3f(1.5f, 1, 3)));
+  exercise(pts, queries,
+           Eigen::AlignedBox3f(Eigen::Vector3f(0, -1, 1.5f), Eigen::Vector3f(1.5f, 1, 3)));
   IkdTree tree;
   tree.add_points(pts, false);
   EXPECT_LE(tree.stats().depth, 40u);  // duplicates all go right: rebuilds must cut the chain
@@ -67,8 +66,8 @@ TEST(IkdTreeAdversarial, RegularLatticeTiesEverywhere) {
   const auto pts = lattice({0, 0, 0}, 1.0f, 16, 16, 4);
   std::vector<Eigen::Vector3f> queries;
   for (float x = -1.0f; x < 17.0f; x += 1.5f) {
-    queries.emplace_back(x, 7.5f, 1.5f);   // equidistant from many lattice points
-    queries.emplace_back(x, 3.0f, 2.0f);   // on lattice points
+    queries.emplace_back(x, 7.5f, 1.5f);  // equidistant from many lattice points
+    queries.emplace_back(x, 3.0f, 2.0f);  // on lattice points
   }
   exercise(pts, queries, Eigen::AlignedBox3f(Eigen::Vector3f(4, 4, 0), Eigen::Vector3f(8, 8, 2)));
 }
@@ -82,8 +81,7 @@ TEST(IkdTreeAdversarial, HugeCoordinates) {
   for (int i = 0; i < 500; ++i) pts.push_back(origin + Eigen::Vector3f(u(rng), u(rng), u(rng)));
   std::vector<Eigen::Vector3f> queries;
   for (int i = 0; i < 30; ++i) queries.push_back(origin + Eigen::Vector3f(u(rng), u(rng), u(rng)));
-  exercise(pts, queries,
-           Eigen::AlignedBox3f(origin, origin + Eigen::Vector3f(1.5f, 3.0f, 3.0f)));
+  exercise(pts, queries, Eigen::AlignedBox3f(origin, origin + Eigen::Vector3f(1.5f, 3.0f, 3.0f)));
 }
 
 TEST(IkdTreeAdversarial, CollinearPoints) {

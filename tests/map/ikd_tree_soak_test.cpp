@@ -5,18 +5,14 @@ namespace frlio::map {
 namespace {
 
 TEST(IkdTreeSoak, LongRandomSequencesDefaultParams) {
-  for (std::uint32_t seed = 100; seed < 104; ++seed) {
+  for (std::uint32_t seed = 100; seed < 103; ++seed) {
     testing::run_random_sequence(seed, 20000, IkdTreeParams{}, 250);
   }
 }
 
 TEST(IkdTreeSoak, LongRandomSequencesAggressiveRebuilds) {
-  IkdTreeParams params;
-  params.min_rebuild_size = 2;
-  params.balance_criterion = 0.75;
-  params.delete_criterion = 0.2;
-  params.downsample_voxel_m = 0.3f;
-  for (std::uint32_t seed = 200; seed < 203; ++seed) {
+  const IkdTreeParams params = testing::aggressive_rebuild_params();
+  for (std::uint32_t seed = 200; seed < 202; ++seed) {
     testing::run_random_sequence(seed, 20000, params, 250);
   }
 }

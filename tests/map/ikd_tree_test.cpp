@@ -20,11 +20,7 @@ TEST(IkdTree, RandomSequenceMatchesOracleDefaultParams) {
 }
 
 TEST(IkdTree, RandomSequenceMatchesOracleAggressiveRebuilds) {
-  IkdTreeParams params;
-  params.min_rebuild_size = 2;
-  params.balance_criterion = 0.75;
-  params.delete_criterion = 0.2;
-  params.downsample_voxel_m = 0.3f;
+  const IkdTreeParams params = testing::aggressive_rebuild_params();
   testing::run_random_sequence(2, 1500, params, 100);
 }
 
@@ -44,9 +40,9 @@ TEST(IkdTree, EmptyTree) {
   EXPECT_TRUE(r.sq_dist_m2.empty());
   EXPECT_EQ(tree.size(), 0u);
   EXPECT_TRUE(tree.flatten().empty());
-  EXPECT_EQ(tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, -1),
-                                                Eigen::Vector3f(1, 1, 1))),
-            0u);
+  EXPECT_EQ(
+      tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, -1), Eigen::Vector3f(1, 1, 1))),
+      0u);
   EXPECT_EQ(tree.stats().depth, 0u);
   tree.build({});
   EXPECT_EQ(tree.size(), 0u);
@@ -103,9 +99,8 @@ TEST(IkdTree, HalfOpenBoxEdges) {
   EXPECT_EQ(found.size(), 21u);
   for (const auto& p : found) EXPECT_FALSE(testing::in_half_open(box, p));
   // A box of zero thickness holds nothing.
-  EXPECT_EQ(tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, 0),
-                                                Eigen::Vector3f(4, 4, 0))),
-            0u);
+  EXPECT_EQ(
+      tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(4, 4, 0))), 0u);
 }
 
 TEST(IkdTree, PointDeleteRemovesEveryDuplicate) {
@@ -131,9 +126,9 @@ TEST(IkdTree, NonFiniteInputIgnored) {
   KnnResult r;
   tree.knn({nan, 0, 0}, 1, 0.0f, r);
   EXPECT_TRUE(r.points.empty());
-  EXPECT_EQ(tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(nan, 0, 0),
-                                                Eigen::Vector3f(5, 5, 5))),
-            0u);
+  EXPECT_EQ(
+      tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(nan, 0, 0), Eigen::Vector3f(5, 5, 5))),
+      0u);
   tree.build(pts);
   EXPECT_EQ(tree.size(), 1u);
 }
@@ -193,7 +188,7 @@ TEST(IkdTree, DownsampleDeletedPointsNeverResurrect) {
   params.downsample_voxel_m = 1.0f;
   params.delete_criterion = 1.0;  // keep lazily deleted nodes in place: restore could see them
   IkdTree tree(params);
-  const Eigen::Vector3f far(0.9f, 0.9f, 0.9f);   // voxel (0,0,0), centre (0.5,0.5,0.5)
+  const Eigen::Vector3f far(0.9f, 0.9f, 0.9f);  // voxel (0,0,0), centre (0.5,0.5,0.5)
   const Eigen::Vector3f mid(0.7f, 0.7f, 0.7f);
   const Eigen::Vector3f near(0.55f, 0.5f, 0.5f);
   EXPECT_EQ(tree.add_points(std::span(&far, 1), true), 1u);
@@ -202,7 +197,8 @@ TEST(IkdTree, DownsampleDeletedPointsNeverResurrect) {
   EXPECT_EQ(tree.flatten(), std::vector<Eigen::Vector3f>{mid});
   // Box delete the voxel (restorable), then a nearer point arrives: the downsample deletion
   // upgrades every point of the voxel, so restoring brings back nothing but `near`.
-  const Eigen::AlignedBox3f everything(Eigen::Vector3f::Constant(-10), Eigen::Vector3f::Constant(10));
+  const Eigen::AlignedBox3f everything(Eigen::Vector3f::Constant(-10),
+                                       Eigen::Vector3f::Constant(10));
   EXPECT_EQ(tree.delete_box(everything), 1u);
   EXPECT_EQ(tree.restorable_points(), std::vector<Eigen::Vector3f>{mid});
   EXPECT_EQ(tree.restore_box(everything), 1u);
@@ -233,8 +229,8 @@ TEST(IkdTree, DownsampleDeletionOfWholeSubtreeSurvivesRestore) {
   std::vector<Eigen::Vector3f> pts;
   for (int i = 0; i < 64; ++i) {
     const float t = 0.05f + 0.01f * static_cast<float>(i);
-    pts.emplace_back(t, t * 0.5f, 0.9f);           // voxel (0,0,0), all far from the centre
-    pts.emplace_back(50.0f + t, t, 0.9f);          // elsewhere
+    pts.emplace_back(t, t * 0.5f, 0.9f);   // voxel (0,0,0), all far from the centre
+    pts.emplace_back(50.0f + t, t, 0.9f);  // elsewhere
   }
   tree.build(pts);
   const Eigen::Vector3f centre(0.5f, 0.5f, 0.5f);
@@ -264,9 +260,9 @@ TEST(IkdTree, RestoreBringsBackLazilyDeletedPoints) {
   const Eigen::AlignedBox3f half(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(5, 10, 10));
   EXPECT_EQ(tree.delete_box(half), 500u);
   EXPECT_EQ(tree.restorable_points().size(), 500u);
-  EXPECT_EQ(tree.restore_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, 0),
-                                                 Eigen::Vector3f(5, 10, 5))),
-            250u);
+  EXPECT_EQ(
+      tree.restore_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(5, 10, 5))),
+      250u);
   EXPECT_EQ(tree.size(), 750u);
   EXPECT_EQ(tree.restore_box(half), 250u);
   EXPECT_EQ(sorted(tree.flatten()), sorted(pts));
@@ -279,9 +275,9 @@ TEST(IkdTree, DeleteCriterionPhysicallyRemovesPoints) {
     pts.emplace_back(static_cast<float>(i % 64), static_cast<float>(i / 64), 0.0f);
   }
   tree.build(pts);
-  EXPECT_EQ(tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, -1),
-                                                Eigen::Vector3f(48, 64, 1))),
-            3072u);
+  EXPECT_EQ(
+      tree.delete_box(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(48, 64, 1))),
+      3072u);
   const auto s = tree.stats();
   EXPECT_EQ(s.valid_points, 1024u);
   EXPECT_GE(s.rebuilds, 1u);

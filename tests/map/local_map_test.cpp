@@ -52,7 +52,7 @@ TEST(LocalMap, NoMoveInsideTheMargin) {
   EXPECT_EQ(map.cube().max(), Eigen::Vector3d(50, 50, 50));
   // Faces at ±50, trigger 15: anything with |coord| < 35 on every axis keeps the cube.
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(34.9, 0, 0), Eigen::Vector3d(-34.9, 34.9, -34.9),
-                                  Eigen::Vector3d(0, 0, 34.99)}) {
+                                   Eigen::Vector3d(0, 0, 34.99)}) {
     const auto u = map.update(p);
     EXPECT_EQ(u.status, Status::kUnchanged) << p.transpose();
     EXPECT_TRUE(u.boxes_to_delete.empty());

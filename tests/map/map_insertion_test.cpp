@@ -37,9 +37,11 @@ TEST(MapInsertion, NeighbourCloserToCentreSkips) {
 }
 
 TEST(MapInsertion, AllNeighboursFartherFromCentreInsertsDownsampled) {
-  const std::vector<Eigen::Vector3f> nn = {
-      {0.05f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, {-0.1f, 0.1f, 0.1f}, {0.1f, -0.2f, 0.1f},
-      {0.4f, 0.4f, -0.1f}};
+  const std::vector<Eigen::Vector3f> nn = {{0.05f, 0.1f, 0.1f},
+                                           {0.0f, 0.0f, 0.0f},
+                                           {-0.1f, 0.1f, 0.1f},
+                                           {0.1f, -0.2f, 0.1f},
+                                           {0.4f, 0.4f, -0.1f}};
   EXPECT_EQ(classify_insertion(kPoint, nn, kParams), InsertionCase::kDownsampled);
 }
 
@@ -51,7 +53,7 @@ TEST(MapInsertion, NonFinitePointIsInvalid) {
 TEST(MapInsertion, PlanSplitsBatchAndInitialPhaseDownsamplesAll) {
   std::vector<Eigen::Vector3f> pts = {kPoint, kPoint, {std::nanf(""), 0, 0}};
   std::vector<KnnResult> nn(3);
-  nn[0].points = {{0.76f, 0.76f, 0.76f}};                                    // plain
+  nn[0].points = {{0.76f, 0.76f, 0.76f}};                                                // plain
   nn[1].points = std::vector<Eigen::Vector3f>(5, Eigen::Vector3f(0.25f, 0.25f, 0.25f));  // skip
   MapInsertionPlan plan;
   plan_map_insertion(pts, nn, kParams, false, plan);

@@ -8,9 +8,9 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "map/ikd_tree.hpp"
 
@@ -82,8 +82,7 @@ struct Oracle {
     // Downsample deletion: every point of the voxel, valid or restorable, is gone for good.
     auto in_v = [&](const Eigen::Vector3f& q) { return voxel_of(q, voxel_m) == v; };
     valid.erase(std::remove_if(valid.begin(), valid.end(), in_v), valid.end());
-    restorable.erase(std::remove_if(restorable.begin(), restorable.end(), in_v),
-                     restorable.end());
+    restorable.erase(std::remove_if(restorable.begin(), restorable.end(), in_v), restorable.end());
     valid.push_back(winner);
   }
 
@@ -128,8 +127,8 @@ struct Oracle {
 
   std::vector<float> knn_dists(const Eigen::Vector3f& q, int k, float max_dist_m) const {
     std::vector<float> d;
-    const float max_d2 = max_dist_m > 0.0f ? max_dist_m * max_dist_m
-                                           : std::numeric_limits<float>::infinity();
+    const float max_d2 =
+        max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
     for (const auto& p : valid) {
       const float d2 = oracle_sq_dist(p, q);
       if (d2 <= max_d2) d.push_back(d2);
@@ -141,7 +140,8 @@ struct Oracle {
 };
 
 /// Multiset inclusion: every element of `sub` occurs in `super` at least as often.
-inline bool multiset_includes(std::vector<Eigen::Vector3f> super, std::vector<Eigen::Vector3f> sub) {
+inline bool multiset_includes(std::vector<Eigen::Vector3f> super,
+                              std::vector<Eigen::Vector3f> sub) {
   std::sort(super.begin(), super.end(), lex_less);
   std::sort(sub.begin(), sub.end(), lex_less);
   return std::includes(super.begin(), super.end(), sub.begin(), sub.end(), lex_less);
@@ -169,6 +169,16 @@ inline void expect_same_content(const IkdTree& tree, const Oracle& oracle) {
   for (std::size_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got[i], want[i]) << "flatten differs at sorted index " << i;
   }
+}
+
+/// Small subtrees checked, tight criteria: rebuilds on nearly every operation.
+inline IkdTreeParams aggressive_rebuild_params() {
+  IkdTreeParams params;
+  params.min_rebuild_size = 2;
+  params.balance_criterion = 0.75;
+  params.delete_criterion = 0.2;
+  params.downsample_voxel_m = 0.3f;
+  return params;
 }
 
 /// Runs `n_ops` random writer operations on a tree and the oracle side by side, checking
@@ -229,8 +239,8 @@ inline void run_random_sequence(std::uint32_t seed, int n_ops, const IkdTreePara
     if (op % check_every == check_every - 1) {
       expect_same_content(tree, oracle);
       for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3f q = u01(rng) < 0.5f ? random_point()
-                                                  : Eigen::Vector3f(ux(rng), ux(rng), uz(rng));
+        const Eigen::Vector3f q =
+            u01(rng) < 0.5f ? random_point() : Eigen::Vector3f(ux(rng), ux(rng), uz(rng));
         for (const int k : {1, 5, 17}) {
           expect_knn_matches(tree, oracle, q, k, 0.0f);
           expect_knn_matches(tree, oracle, q, k, 1.5f);

@@ -188,14 +188,26 @@ TEST(SimImu, VibrationIsSampledAtTheInstantsAndAliases) {
 TEST(SimImu, SaturationJitterAndOrder) {
   const SceneSpec spec = make_scene("arena");
   const Trajectory tr = make_trajectory("hover", spec.volume, 20.0);
+  // Saturation: aggressive flight exceeds 10 m/s² of specific force, yaw sweeps exceed 0.5 rad/s.
   ImuModelConfig c = ideal_config();
-  c.acc_saturation_m_s2 = 10.0;  // just above 1 g
+  c.acc_saturation_m_s2 = 10.0;
+  c.gyro_saturation_rad_s = 0.5;
   c.acc_in_g = false;
-  ImuModel sat(c, tr, kStart, 1);
-  EXPECT_NEAR(sat.sample(0).acc_raw.z(), kGravity_m_s2, 1e-9);
-  c.acc_saturation_m_s2 = 9.9;
-  ImuModel sat2(c, tr, kStart, 1);
-  EXPECT_DOUBLE_EQ(sat2.sample(0).acc_raw.z(), 9.9);
+  const Trajectory agg = make_trajectory("aggressive", spec.volume, 20.0);
+  const Trajectory yaw = make_trajectory("yaw_sweep", spec.volume, 20.0);
+  ImuModel sat_a(c, agg, kStart, 1), sat_g(c, yaw, kStart, 1);
+  double max_acc = 0, max_gyro = 0, max_true_acc = 0, max_true_gyro = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const core::ImuSample a = sat_a.sample(k), g = sat_g.sample(k);
+    max_acc = std::max(max_acc, a.acc_raw.cwiseAbs().maxCoeff());
+    max_gyro = std::max(max_gyro, g.gyro_rad_s.cwiseAbs().maxCoeff());
+    max_true_acc = std::max(max_true_acc, agg.state(k * 0.005).specific_force_i().cwiseAbs().maxCoeff());
+    max_true_gyro = std::max(max_true_gyro, yaw.state(k * 0.005).omega_i.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(max_true_acc, 10.5);
+  EXPECT_GT(max_true_gyro, 3.0);
+  EXPECT_DOUBLE_EQ(max_acc, 10.0);
+  EXPECT_DOUBLE_EQ(max_gyro, 0.5);
   ImuModelConfig j;
   j.jitter_sigma_s = 200e-6;
   ImuModel jit(j, tr, kStart, 9);

@@ -23,11 +23,26 @@ TEST(SimTrajectory, SmoothstepDerivativesMatchFiniteDifferencesAndVanishAtEnds) 
     }
   }
   EXPECT_DOUBLE_EQ(smoothstep_jet(0.5, 0, 1)[0], 0.5);
-  // C⁴ at both ends: derivatives 1..4 → 0 when approaching 0 and 1.
-  for (double t : {1e-6, 1 - 1e-6}) {
-    const Jet j = smoothstep_jet(t, 0, 1);
-    for (int k = 1; k <= 4; ++k) EXPECT_LT(std::abs(j[k]), 1e-6);
+  // C⁴ at both ends: the k-th derivative vanishes like u^(5-k) (leading term 126·5!/(5-k)!).
+  for (double u : {1e-3, 1e-4}) {
+    for (double t : {u, 1 - u}) {
+      const Jet j = smoothstep_jet(t, 0, 1);
+      for (int k = 1; k <= 4; ++k) {
+        const double fact = k == 1 ? 5 : (k == 2 ? 20 : (k == 3 ? 60 : 120));
+        EXPECT_LT(std::abs(j[k]), 1.01 * 126 * fact * std::pow(u, 5 - k)) << k;
+      }
+    }
   }
+  // The time warp integrates the step: derivatives vs finite differences, rate 1 after the blend.
+  for (double t : {-0.5, 0.2, 0.5, 0.93, 1.7}) {
+    const Jet w = time_warp_jet(t, 0.0, 1.0);
+    for (int k = 0; k < 4; ++k) {
+      const double fd = (time_warp_jet(t + h, 0, 1)[k] - time_warp_jet(t - h, 0, 1)[k]) / (2 * h);
+      EXPECT_NEAR(w[k + 1], fd, 1e-5 * (1 + std::abs(fd))) << "t " << t << " order " << k + 1;
+    }
+  }
+  EXPECT_NEAR(time_warp_jet(1.0, 0, 1)[0], 0.5, 1e-12);  // ∫₀¹ S = 1/2 by symmetry
+  EXPECT_NEAR(time_warp_jet(1.0 - 1e-9, 0, 1)[0], 0.5, 1e-8);
   // Time scaling: a 2 s step has half the slope.
   EXPECT_NEAR(smoothstep_jet(1.0, 0, 2)[1], 0.5 * smoothstep_jet(0.5, 0, 1)[1], 1e-12);
 }

@@ -57,13 +57,13 @@ DecodeResult check_consistency(const T& m) {
   return DecodeResult{};
 }
 
-#define FRLIO_INSTANTIATE(Type, name)                                                     \
-  template void encode_cdr<msg::Type>(const msg::Type&, std::vector<uint8_t>&, Endian);   \
-  template DecodeResult decode_cdr<msg::Type>(std::span<const uint8_t>, msg::Type&);      \
-  template DecodeResult check_consistency<msg::Type>(const msg::Type&);                   \
-  template <>                                                                             \
-  const char* ros2_type_name<msg::Type>() {                                               \
-    return name;                                                                          \
+#define FRLIO_INSTANTIATE(Type, name)                                                   \
+  template void encode_cdr<msg::Type>(const msg::Type&, std::vector<uint8_t>&, Endian); \
+  template DecodeResult decode_cdr<msg::Type>(std::span<const uint8_t>, msg::Type&);    \
+  template DecodeResult check_consistency<msg::Type>(const msg::Type&);                 \
+  template <>                                                                           \
+  const char* ros2_type_name<msg::Type>() {                                             \
+    return name;                                                                        \
   }
 FRLIO_CODEC_FOR_EACH_MESSAGE(FRLIO_INSTANTIATE)
 #undef FRLIO_INSTANTIATE

@@ -12,7 +12,8 @@ enum class DecodeError : uint8_t {
   kNone = 0,
   kBadEncapsulation,  ///< CDR header is not 00 00/00 01 + 2 option bytes (or fewer than 4 bytes)
   kTruncated,         ///< a field needs more bytes than remain
-  kLengthTooLarge,    ///< a string/sequence length exceeds the bytes that remain (checked before allocating)
+  kLengthTooLarge,    ///< a string/sequence length exceeds the bytes that remain (checked before
+                      ///< allocating)
   kBadString,         ///< CDR string length 0 or missing its terminating NUL
   kInconsistent,      ///< decoded fine but fields disagree (CustomMsg point_num, PointCloud2 sizes)
   kTrailingBytes,     ///< more than 3 unread bytes after the last field (3 = allowed DDS padding)
@@ -26,9 +27,10 @@ const char* to_string(DecodeError error);
 /// and still use it); on every other error the output holds a partial message and must be ignored.
 struct DecodeResult {
   DecodeError error = DecodeError::kNone;
-  std::size_t offset = 0;  ///< byte offset in the input buffer (incl. the CDR header) of the problem
-  std::string field;       ///< dotted field path, e.g. "header.frame_id" or "points"
-  std::string problem;     ///< human-readable detail
+  std::size_t offset =
+      0;                ///< byte offset in the input buffer (incl. the CDR header) of the problem
+  std::string field;    ///< dotted field path, e.g. "header.frame_id" or "points"
+  std::string problem;  ///< human-readable detail
 
   [[nodiscard]] bool ok() const { return error == DecodeError::kNone; }
   explicit operator bool() const { return ok(); }

@@ -328,9 +328,9 @@ int8 quality         # [-] [@invalid 0] Quality. Unused.
 constexpr std::string_view kMsgInfix = "/msg/";
 
 bool is_primitive(std::string_view t) {
-  constexpr std::string_view kPrimitives[] = {
-      "bool",   "byte",   "char",  "float32", "float64", "int8",   "uint8",  "int16",
-      "uint16", "int32",  "uint32", "int64",  "uint64",  "string", "wstring"};
+  constexpr std::string_view kPrimitives[] = {"bool",   "byte",  "char",   "float32", "float64",
+                                              "int8",   "uint8", "int16",  "uint16",  "int32",
+                                              "uint32", "int64", "uint64", "string",  "wstring"};
   return std::find(std::begin(kPrimitives), std::end(kPrimitives), t) != std::end(kPrimitives);
 }
 

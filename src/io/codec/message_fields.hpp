@@ -18,11 +18,13 @@ namespace frlio::io::codec::detail {
 template <class T>
 struct Fields;
 
-#define FRLIO_CODEC_FIELDS(Type, body)       \
-  template <>                                \
-  struct Fields<msg::Type> {                 \
-    template <class V, class M>              \
-    static void apply(V& v, M& m) { body; }  \
+#define FRLIO_CODEC_FIELDS(Type, body) \
+  template <>                          \
+  struct Fields<msg::Type> {           \
+    template <class V, class M>        \
+    static void apply(V& v, M& m) {    \
+      body;                            \
+    }                                  \
   }
 
 FRLIO_CODEC_FIELDS(Time, v("sec", m.sec); v("nanosec", m.nanosec));
@@ -44,8 +46,8 @@ FRLIO_CODEC_FIELDS(Imu, v("header", m.header); v("orientation", m.orientation);
                    v("angular_velocity_covariance", m.angular_velocity_covariance);
                    v("linear_acceleration", m.linear_acceleration);
                    v("linear_acceleration_covariance", m.linear_acceleration_covariance));
-FRLIO_CODEC_FIELDS(PointField, v("name", m.name); v("offset", m.offset);
-                   v("datatype", m.datatype); v("count", m.count));
+FRLIO_CODEC_FIELDS(PointField, v("name", m.name); v("offset", m.offset); v("datatype", m.datatype);
+                   v("count", m.count));
 FRLIO_CODEC_FIELDS(PointCloud2, v("header", m.header); v("height", m.height); v("width", m.width);
                    v("fields", m.fields); v("is_bigendian", m.is_bigendian);
                    v("point_step", m.point_step); v("row_step", m.row_step); v("data", m.data);
@@ -62,8 +64,7 @@ FRLIO_CODEC_FIELDS(Path, v("header", m.header); v("poses", m.poses));
 FRLIO_CODEC_FIELDS(TFMessage, v("transforms", m.transforms));
 FRLIO_CODEC_FIELDS(KeyValue, v("key", m.key); v("value", m.value));
 FRLIO_CODEC_FIELDS(DiagnosticStatus, v("level", m.level); v("name", m.name);
-                   v("message", m.message); v("hardware_id", m.hardware_id);
-                   v("values", m.values));
+                   v("message", m.message); v("hardware_id", m.hardware_id); v("values", m.values));
 FRLIO_CODEC_FIELDS(DiagnosticArray, v("header", m.header); v("status", m.status));
 FRLIO_CODEC_FIELDS(VehicleOdometry, v("timestamp", m.timestamp);
                    v("timestamp_sample", m.timestamp_sample); v("pose_frame", m.pose_frame);
@@ -71,8 +72,8 @@ FRLIO_CODEC_FIELDS(VehicleOdometry, v("timestamp", m.timestamp);
                    v("velocity", m.velocity); v("angular_velocity", m.angular_velocity);
                    v("position_variance", m.position_variance);
                    v("orientation_variance", m.orientation_variance);
-                   v("velocity_variance", m.velocity_variance);
-                   v("reset_counter", m.reset_counter); v("quality", m.quality));
+                   v("velocity_variance", m.velocity_variance); v("reset_counter", m.reset_counter);
+                   v("quality", m.quality));
 
 #undef FRLIO_CODEC_FIELDS
 

@@ -225,8 +225,7 @@ msg::PointCloud2 build_point_cloud2(const msg::Header& header, std::span<const X
     put(p + 8, points[i].z);
     put(p + 12, points[i].intensity);
     if (with_time) put(p + 16, time_offset_s[i]);
-    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y) ||
-        !std::isfinite(points[i].z)) {
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y) || !std::isfinite(points[i].z)) {
       c.is_dense = false;
     }
   }

@@ -38,7 +38,12 @@ struct PointTimeField {
 };
 
 /// FAST-LIO's `timestamp_unit`: the unit of a relative per-point time field.
-enum class TimeUnit : uint8_t { kSeconds = 0, kMilliseconds = 1, kMicroseconds = 2, kNanoseconds = 3 };
+enum class TimeUnit : uint8_t {
+  kSeconds = 0,
+  kMilliseconds = 1,
+  kMicroseconds = 2,
+  kNanoseconds = 3
+};
 
 /// How to find and read per-point time.
 ///  - kAuto picks by name: Velodyne `time` (float32 s, relative), Ouster `t` (uint32 ns, rel.),

@@ -16,8 +16,8 @@ bool finite_xyz(float x, float y, float z) {
 core::ImuSample to_imu_sample(const msg::Imu& imu) {
   core::ImuSample s;
   s.t_ns = imu.header.stamp.to_ns();
-  s.gyro_rad_s = Eigen::Vector3d(imu.angular_velocity.x, imu.angular_velocity.y,
-                                 imu.angular_velocity.z);
+  s.gyro_rad_s =
+      Eigen::Vector3d(imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z);
   s.acc_raw = Eigen::Vector3d(imu.linear_acceleration.x, imu.linear_acceleration.y,
                               imu.linear_acceleration.z);
   return s;
@@ -112,7 +112,8 @@ msg::PointCloud2 to_point_cloud2(const msg::Header& header,
   const int64_t stamp_ns = header.stamp.to_ns();
   for (const core::LidarPoint& p : points) {
     xyzi.push_back({p.x_m, p.y_m, p.z_m, p.intensity});
-    if (with_time) time_s.push_back(static_cast<float>(static_cast<double>(p.t_ns - stamp_ns) * 1e-9));
+    if (with_time)
+      time_s.push_back(static_cast<float>(static_cast<double>(p.t_ns - stamp_ns) * 1e-9));
   }
   return build_point_cloud2(header, xyzi, time_s);
 }

@@ -20,9 +20,9 @@ core::ImuSample to_imu_sample(const msg::Imu& imu);
 
 /// What a LiDAR conversion kept and dropped, and why.
 struct LidarConversionReport {
-  DecodeResult status;             ///< not ok: the message could not be converted at all
-  std::size_t points_in = 0;       ///< points in the message
-  std::size_t points_out = 0;      ///< points in the packet
+  DecodeResult status;                ///< not ok: the message could not be converted at all
+  std::size_t points_in = 0;          ///< points in the message
+  std::size_t points_out = 0;         ///< points in the packet
   std::size_t dropped_nonfinite = 0;  ///< NaN/Inf x, y or z
   std::size_t dropped_bad_time = 0;   ///< NaN/Inf per-point time
   bool point_num_mismatch = false;    ///< CustomMsg point_num != points.size() (points still used)
@@ -43,11 +43,12 @@ LidarPacketResult to_lidar_packet(const msg::CustomMsg& custom);
 
 /// PointCloud2 -> packet: stamp = header.stamp, point times per `policy` (see PointTimePolicy),
 /// intensity/reflectivity and ring/line when present. Invalid layouts give a not-ok report.
-LidarPacketResult to_lidar_packet(const msg::PointCloud2& cloud, const PointTimePolicy& policy = {});
+LidarPacketResult to_lidar_packet(const msg::PointCloud2& cloud,
+                                  const PointTimePolicy& policy = {});
 
 /// Registered points (e.g. world frame, /cloud_registered) -> PointCloud2 with x, y, z, intensity
 /// and `time` (float32 s after header.stamp) if `with_time`.
-msg::PointCloud2 to_point_cloud2(const msg::Header& header, std::span<const core::LidarPoint> points,
-                                 bool with_time = true);
+msg::PointCloud2 to_point_cloud2(const msg::Header& header,
+                                 std::span<const core::LidarPoint> points, bool with_time = true);
 
 }  // namespace frlio::io::codec

@@ -50,9 +50,10 @@ bool WireReader::need_elements(std::size_t count, std::size_t element_bytes, Dec
   if (!ok()) return false;
   // count <= remaining / element_bytes cannot overflow, unlike count * element_bytes.
   if (element_bytes == 0 || count > remaining() / element_bytes) {
-    std::string problem = count == 1 ? "need " + std::to_string(element_bytes) + " bytes"
-                                     : std::to_string(count) + " elements of >= " +
-                                           std::to_string(element_bytes) + " bytes";
+    std::string problem =
+        count == 1
+            ? "need " + std::to_string(element_bytes) + " bytes"
+            : std::to_string(count) + " elements of >= " + std::to_string(element_bytes) + " bytes";
     return fail(error, field, problem + ", " + std::to_string(remaining()) + " left");
   }
   return true;

@@ -35,9 +35,9 @@ inline constexpr std::size_t kCdrHeaderSize = 4;
 /// How a format lays out values (shared by writer and reader).
 struct WireLayout {
   Endian endian = Endian::kLittle;
-  bool aligned = true;       ///< natural alignment (CDR) or packed (ROS 1)
-  bool nul_strings = true;   ///< string length counts a trailing NUL (CDR) or not (ROS 1)
-  std::size_t origin = 0;    ///< buffer offset alignment is measured from
+  bool aligned = true;      ///< natural alignment (CDR) or packed (ROS 1)
+  bool nul_strings = true;  ///< string length counts a trailing NUL (CDR) or not (ROS 1)
+  std::size_t origin = 0;   ///< buffer offset alignment is measured from
 };
 
 namespace detail {
@@ -61,7 +61,7 @@ class WireWriter {
   WireWriter(std::vector<uint8_t>& out, WireLayout layout) : out_(out), layout_(layout) {}
 
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   void write(T v) {
     align(sizeof(T));
     if (!detail::host_matches(layout_.endian)) v = detail::byteswap_value(v);
@@ -71,7 +71,7 @@ class WireWriter {
   void write(bool v) { out_.push_back(v ? 1 : 0); }
   /// Elements of a fixed array or the body of a sequence (no count prefix).
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   void write_array(const T* data, std::size_t n) {
     if (n == 0) return;
     align(sizeof(T));
@@ -109,7 +109,7 @@ class WireReader {
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - pos_; }
 
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   bool read(T& v, std::string_view field = {}) {
     if (!align(sizeof(T), field) || !need_elements(1, sizeof(T), DecodeError::kTruncated, field)) {
       return false;
@@ -122,7 +122,7 @@ class WireReader {
   }
   bool read(bool& v, std::string_view field = {});
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   bool read_array(T* data, std::size_t n, std::string_view field = {}) {
     if (n == 0) return ok();
     if (!align(sizeof(T), field) || !need_elements(n, sizeof(T), DecodeError::kTruncated, field)) {

@@ -70,7 +70,7 @@ class SectionReader {
   /// The node of `key`, or an undefined node; marks the key as known.
   YAML::Node take(const std::string& key) {
     known_.insert(key);
-    if (!node_.IsMap()) return YAML::Node();
+    if (!node_.IsDefined() || !node_.IsMap()) return YAML::Node();  // absent section: no keys
     const YAML::Node& map = node_;  // const lookup never inserts
     return map[key];
   }

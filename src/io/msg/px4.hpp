@@ -32,7 +32,7 @@ struct VehicleOdometry {
   std::array<float, 3> position_variance{};     ///< m²
   std::array<float, 3> orientation_variance{};  ///< rad², body frame
   std::array<float, 3> velocity_variance{};     ///< m²/s²
-  uint8_t reset_counter = 0;  ///< bump on position/attitude jumps
+  uint8_t reset_counter = 0;                    ///< bump on position/attitude jumps
   int8_t quality = 0;
 
   /// Bitwise field equality (NaN == NaN), so round-trip tests can compare invalid markers.

@@ -28,17 +28,29 @@ template <class T>
 T make_sample();
 
 template <>
-inline msg::Time make_sample() { return msg::Time{-5, 999999999}; }
+inline msg::Time make_sample() {
+  return msg::Time{-5, 999999999};
+}
 template <>
-inline msg::Header make_sample() { return sample_header("lidar_link"); }
+inline msg::Header make_sample() {
+  return sample_header("lidar_link");
+}
 template <>
-inline msg::Point make_sample() { return msg::Point{1.0, -2.0, 1e-300}; }
+inline msg::Point make_sample() {
+  return msg::Point{1.0, -2.0, 1e-300};
+}
 template <>
-inline msg::Vector3 make_sample() { return msg::Vector3{-0.5, 4.0, 9.81}; }
+inline msg::Vector3 make_sample() {
+  return msg::Vector3{-0.5, 4.0, 9.81};
+}
 template <>
-inline msg::Quaternion make_sample() { return msg::Quaternion{0.5, 0.5, -0.5, 0.5}; }
+inline msg::Quaternion make_sample() {
+  return msg::Quaternion{0.5, 0.5, -0.5, 0.5};
+}
 template <>
-inline msg::Pose make_sample() { return sample_pose(1.0); }
+inline msg::Pose make_sample() {
+  return sample_pose(1.0);
+}
 template <>
 inline msg::PoseWithCovariance make_sample() {
   msg::PoseWithCovariance m{sample_pose(2.0), {}};
@@ -46,7 +58,9 @@ inline msg::PoseWithCovariance make_sample() {
   return m;
 }
 template <>
-inline msg::Twist make_sample() { return msg::Twist{{1, 2, 3}, {-0.1, -0.2, -0.3}}; }
+inline msg::Twist make_sample() {
+  return msg::Twist{{1, 2, 3}, {-0.1, -0.2, -0.3}};
+}
 template <>
 inline msg::TwistWithCovariance make_sample() {
   msg::TwistWithCovariance m{msg::Twist{{4, 5, 6}, {0.4, 0.5, 0.6}}, {}};
@@ -54,11 +68,17 @@ inline msg::TwistWithCovariance make_sample() {
   return m;
 }
 template <>
-inline msg::PoseStamped make_sample() { return msg::PoseStamped{sample_header("map"), sample_pose(3.0)}; }
+inline msg::PoseStamped make_sample() {
+  return msg::PoseStamped{sample_header("map"), sample_pose(3.0)};
+}
 template <>
-inline msg::Transform make_sample() { return msg::Transform{{7, 8, 9}, {0, 1, 0, 0}}; }
+inline msg::Transform make_sample() {
+  return msg::Transform{{7, 8, 9}, {0, 1, 0, 0}};
+}
 template <>
-inline msg::TransformStamped make_sample() { return sample_transform("base_link"); }
+inline msg::TransformStamped make_sample() {
+  return sample_transform("base_link");
+}
 template <>
 inline msg::Imu make_sample() {
   msg::Imu m;
@@ -72,7 +92,9 @@ inline msg::Imu make_sample() {
   return m;
 }
 template <>
-inline msg::PointField make_sample() { return msg::PointField{"intensity", 12, 7, 1}; }
+inline msg::PointField make_sample() {
+  return msg::PointField{"intensity", 12, 7, 1};
+}
 template <>
 inline msg::PointCloud2 make_sample() {
   msg::PointCloud2 m;
@@ -87,7 +109,9 @@ inline msg::PointCloud2 make_sample() {
   return m;
 }
 template <>
-inline msg::CustomPoint make_sample() { return msg::CustomPoint{1000, 1.f, -2.f, 0.5f, 200, 0x10, 3}; }
+inline msg::CustomPoint make_sample() {
+  return msg::CustomPoint{1000, 1.f, -2.f, 0.5f, 200, 0x10, 3};
+}
 template <>
 inline msg::CustomMsg make_sample() {
   msg::CustomMsg m;
@@ -123,10 +147,15 @@ inline msg::TFMessage make_sample() {
   return msg::TFMessage{{sample_transform("base_link"), sample_transform("lidar")}};
 }
 template <>
-inline msg::KeyValue make_sample() { return msg::KeyValue{"rate_hz", "200.0"}; }
+inline msg::KeyValue make_sample() {
+  return msg::KeyValue{"rate_hz", "200.0"};
+}
 template <>
 inline msg::DiagnosticStatus make_sample() {
-  return msg::DiagnosticStatus{msg::DiagnosticStatus::kWarn, "frlio: estimator", "degenerate", "mid360",
+  return msg::DiagnosticStatus{msg::DiagnosticStatus::kWarn,
+                               "frlio: estimator",
+                               "degenerate",
+                               "mid360",
                                {{"rate_hz", "10"}, {"points", ""}}};
 }
 template <>
@@ -157,10 +186,10 @@ inline msg::VehicleOdometry make_sample() {
 
 using AllMessageTypes =
     ::testing::Types<msg::Time, msg::Header, msg::Point, msg::Vector3, msg::Quaternion, msg::Pose,
-                     msg::PoseWithCovariance, msg::Twist, msg::TwistWithCovariance, msg::PoseStamped,
-                     msg::Transform, msg::TransformStamped, msg::Imu, msg::PointField,
-                     msg::PointCloud2, msg::CustomPoint, msg::CustomMsg, msg::Odometry, msg::Path,
-                     msg::TFMessage, msg::KeyValue, msg::DiagnosticStatus, msg::DiagnosticArray,
-                     msg::VehicleOdometry>;
+                     msg::PoseWithCovariance, msg::Twist, msg::TwistWithCovariance,
+                     msg::PoseStamped, msg::Transform, msg::TransformStamped, msg::Imu,
+                     msg::PointField, msg::PointCloud2, msg::CustomPoint, msg::CustomMsg,
+                     msg::Odometry, msg::Path, msg::TFMessage, msg::KeyValue, msg::DiagnosticStatus,
+                     msg::DiagnosticArray, msg::VehicleOdometry>;
 
 }  // namespace frlio::io::codec::test

@@ -29,8 +29,8 @@ TEST(CdrLayout, HeaderLittleEndianHandDerived) {
 
 TEST(CdrLayout, HeaderBigEndianHandDerived) {
   const msg::Header h{msg::Time{-2, 0x01020304}, ""};
-  const Bytes expected = {0x00, 0x00, 0x00, 0x00, 0xff, 0xff, 0xff, 0xfe,
-                          0x01, 0x02, 0x03, 0x04, 0,    0,    0,    1,    0};
+  const Bytes expected = {0x00, 0x00, 0x00, 0x00, 0xff, 0xff, 0xff, 0xfe, 0x01,
+                          0x02, 0x03, 0x04, 0,    0,    0,    1,    0};
   EXPECT_EQ(encode_cdr(h, Endian::kBig), expected);
   msg::Header back;
   ASSERT_TRUE(decode_cdr(expected, back).ok());
@@ -40,8 +40,8 @@ TEST(CdrLayout, HeaderBigEndianHandDerived) {
 TEST(CdrLayout, PointFieldAlignmentHandDerived) {
   const msg::PointField f{"x", 8, msg::PointField::kFloat32, 1};
   // len=2 'x' NUL, pad 2 to offset 8 (payload-relative), offset=8, datatype=7, pad 3, count=1
-  const Bytes expected = {0x00, 0x01, 0x00, 0x00, 2, 0, 0, 0, 'x', 0, 0, 0, 8, 0, 0, 0,
-                          7,    0,    0,    0,    1, 0, 0, 0};
+  const Bytes expected = {0x00, 0x01, 0x00, 0x00, 2, 0, 0, 0, 'x', 0, 0, 0,
+                          8,    0,    0,    0,    7, 0, 0, 0, 1,   0, 0, 0};
   EXPECT_EQ(encode_cdr(f), expected);
 }
 
@@ -194,7 +194,8 @@ TEST(CdrDecode, FourGigabyteStringLengthRejectedBeforeAllocation) {
 }
 
 TEST(CdrDecode, FourGigaElementSequencesRejected) {
-  // PointCloud2 with data length 0xFFFFFFFF; CustomMsg with 0xFFFFFFFF points; Path with huge poses.
+  // PointCloud2 with data length 0xFFFFFFFF; CustomMsg with 0xFFFFFFFF points; Path with huge
+  // poses.
   {
     Bytes b = encode_cdr(make_sample<msg::PointCloud2>());
     const std::size_t data_len_at = 109 - 1 - 16 - 4;

@@ -147,11 +147,15 @@ TEST(Ros2MsgSchema, OdometryDependencyOrderIsDepthFirstSortedUnique) {
     const auto start = pos + sep.size();
     order.push_back(s.substr(start, s.find('\n', start) - start));
   }
-  const std::vector<std::string> expected = {
-      "geometry_msgs/PoseWithCovariance", "geometry_msgs/Pose",  "geometry_msgs/Point",
-      "geometry_msgs/Quaternion",         "geometry_msgs/TwistWithCovariance",
-      "geometry_msgs/Twist",              "geometry_msgs/Vector3", "std_msgs/Header",
-      "builtin_interfaces/Time"};
+  const std::vector<std::string> expected = {"geometry_msgs/PoseWithCovariance",
+                                             "geometry_msgs/Pose",
+                                             "geometry_msgs/Point",
+                                             "geometry_msgs/Quaternion",
+                                             "geometry_msgs/TwistWithCovariance",
+                                             "geometry_msgs/Twist",
+                                             "geometry_msgs/Vector3",
+                                             "std_msgs/Header",
+                                             "builtin_interfaces/Time"};
   EXPECT_EQ(order, expected);
   EXPECT_NE(s.find("\n\n" + std::string(80, '=') + "\nMSG: geometry_msgs/PoseWithCovariance\n"),
             std::string::npos);

@@ -22,14 +22,30 @@ void put(uint8_t* dst, uint8_t datatype, double v, bool big) {
   std::size_t n = datatype_size(datatype);
   auto store = [&](auto x) { std::memcpy(tmp, &x, sizeof(x)); };
   switch (datatype) {
-    case PointField::kInt8: store(static_cast<int8_t>(v)); break;
-    case PointField::kUint8: store(static_cast<uint8_t>(v)); break;
-    case PointField::kInt16: store(static_cast<int16_t>(v)); break;
-    case PointField::kUint16: store(static_cast<uint16_t>(v)); break;
-    case PointField::kInt32: store(static_cast<int32_t>(v)); break;
-    case PointField::kUint32: store(static_cast<uint32_t>(v)); break;
-    case PointField::kFloat32: store(static_cast<float>(v)); break;
-    default: store(v); break;
+    case PointField::kInt8:
+      store(static_cast<int8_t>(v));
+      break;
+    case PointField::kUint8:
+      store(static_cast<uint8_t>(v));
+      break;
+    case PointField::kInt16:
+      store(static_cast<int16_t>(v));
+      break;
+    case PointField::kUint16:
+      store(static_cast<uint16_t>(v));
+      break;
+    case PointField::kInt32:
+      store(static_cast<int32_t>(v));
+      break;
+    case PointField::kUint32:
+      store(static_cast<uint32_t>(v));
+      break;
+    case PointField::kFloat32:
+      store(static_cast<float>(v));
+      break;
+    default:
+      store(v);
+      break;
   }
   const bool swap = big != (std::endian::native == std::endian::big);
   for (std::size_t i = 0; i < n; ++i) dst[i] = swap ? tmp[n - 1 - i] : tmp[i];
@@ -38,7 +54,8 @@ void put(uint8_t* dst, uint8_t datatype, double v, bool big) {
 /// Builds a cloud with `fields`; value(i, field_index) gives each point's values.
 template <class F>
 msg::PointCloud2 make_cloud(std::vector<PointField> fields, uint32_t point_step, uint32_t n,
-                            F value, bool big = false, int64_t stamp_ns = 1'700'000'000'000'000'000) {
+                            F value, bool big = false,
+                            int64_t stamp_ns = 1'700'000'000'000'000'000) {
   msg::PointCloud2 c;
   c.header = msg::Header{msg::Time::from_ns(stamp_ns), "lidar"};
   c.height = 1;
@@ -50,7 +67,8 @@ msg::PointCloud2 make_cloud(std::vector<PointField> fields, uint32_t point_step,
   c.data.assign(c.row_step, 0);
   for (uint32_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < c.fields.size(); ++k) {
-      put(c.data.data() + i * point_step + c.fields[k].offset, c.fields[k].datatype, value(i, k), big);
+      put(c.data.data() + i * point_step + c.fields[k].offset, c.fields[k].datatype, value(i, k),
+          big);
     }
   }
   return c;
@@ -59,13 +77,17 @@ msg::PointCloud2 make_cloud(std::vector<PointField> fields, uint32_t point_step,
 constexpr int64_t kStamp = 1'700'000'000'000'000'000;
 
 TEST(PointCloud2Access, VelodyneRelativeSecondsTime) {
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
-                       {"z", 8, PointField::kFloat32, 1}, {"intensity", 12, PointField::kFloat32, 1},
-                       {"ring", 16, PointField::kUint16, 1}, {"time", 18, PointField::kFloat32, 1}},
-                      22, 3, [](uint32_t i, std::size_t k) {
-                        const double v[] = {1.0 + i, 2.0, -3.0, 50.0 + i, double(i % 16), 0.025 * i};
-                        return v[k];
-                      });
+  auto c =
+      make_cloud({{"x", 0, PointField::kFloat32, 1},
+                  {"y", 4, PointField::kFloat32, 1},
+                  {"z", 8, PointField::kFloat32, 1},
+                  {"intensity", 12, PointField::kFloat32, 1},
+                  {"ring", 16, PointField::kUint16, 1},
+                  {"time", 18, PointField::kFloat32, 1}},
+                 22, 3, [](uint32_t i, std::size_t k) {
+                   const double v[] = {1.0 + i, 2.0, -3.0, 50.0 + i, double(i % 16), 0.025 * i};
+                   return v[k];
+                 });
   PointCloud2View v(c);
   ASSERT_TRUE(v.ok()) << v.status().message();
   EXPECT_EQ(v.size(), 3u);
@@ -83,9 +105,12 @@ TEST(PointCloud2Access, VelodyneRelativeSecondsTime) {
 }
 
 TEST(PointCloud2Access, OusterRelativeNanosecondsTAndReflectivity) {
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
-                       {"z", 8, PointField::kFloat32, 1}, {"t", 20, PointField::kUint32, 1},
-                       {"reflectivity", 24, PointField::kUint16, 1}, {"ring", 26, PointField::kUint8, 1}},
+  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1},
+                       {"y", 4, PointField::kFloat32, 1},
+                       {"z", 8, PointField::kFloat32, 1},
+                       {"t", 20, PointField::kUint32, 1},
+                       {"reflectivity", 24, PointField::kUint16, 1},
+                       {"ring", 26, PointField::kUint8, 1}},
                       48, 2, [](uint32_t i, std::size_t k) {
                         const double v[] = {0.5, -0.5, 1.0, 48828.0 * i + 7, 300.0, 127.0};
                         return v[k];
@@ -101,9 +126,12 @@ TEST(PointCloud2Access, OusterRelativeNanosecondsTAndReflectivity) {
 
 TEST(PointCloud2Access, HesaiAbsoluteSecondsTimestamp) {
   const double t0 = 1700000000.123456;
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
-                       {"z", 8, PointField::kFloat32, 1}, {"intensity", 12, PointField::kFloat32, 1},
-                       {"timestamp", 16, PointField::kFloat64, 1}, {"ring", 24, PointField::kUint16, 1}},
+  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1},
+                       {"y", 4, PointField::kFloat32, 1},
+                       {"z", 8, PointField::kFloat32, 1},
+                       {"intensity", 12, PointField::kFloat32, 1},
+                       {"timestamp", 16, PointField::kFloat64, 1},
+                       {"ring", 24, PointField::kUint16, 1}},
                       26, 2, [&](uint32_t i, std::size_t k) {
                         const double v[] = {1, 2, 3, 4, t0 + 1e-5 * i, 31};
                         return v[k];
@@ -118,9 +146,12 @@ TEST(PointCloud2Access, HesaiAbsoluteSecondsTimestamp) {
 
 TEST(PointCloud2Access, LivoxPointStep26AbsoluteNanoseconds) {
   const double t0 = 1.7e18 + 123456.0;
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
-                       {"z", 8, PointField::kFloat32, 1}, {"intensity", 12, PointField::kFloat32, 1},
-                       {"tag", 16, PointField::kUint8, 1}, {"line", 17, PointField::kUint8, 1},
+  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1},
+                       {"y", 4, PointField::kFloat32, 1},
+                       {"z", 8, PointField::kFloat32, 1},
+                       {"intensity", 12, PointField::kFloat32, 1},
+                       {"tag", 16, PointField::kUint8, 1},
+                       {"line", 17, PointField::kUint8, 1},
                        {"timestamp", 18, PointField::kFloat64, 1}},
                       26, 2, [&](uint32_t i, std::size_t k) {
                         const double v[] = {10, 20, 30, 99, 0x10, 3, t0 + 2048.0 * i};
@@ -137,8 +168,10 @@ TEST(PointCloud2Access, LivoxPointStep26AbsoluteNanoseconds) {
 }
 
 TEST(PointCloud2Access, LivoxOffsetTimeAndFastLioUnitOverride) {
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
-                       {"z", 8, PointField::kFloat32, 1}, {"offset_time", 12, PointField::kUint32, 1}},
+  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1},
+                       {"y", 4, PointField::kFloat32, 1},
+                       {"z", 8, PointField::kFloat32, 1},
+                       {"offset_time", 12, PointField::kUint32, 1}},
                       16, 2, [](uint32_t i, std::size_t k) { return k == 3 ? 1000.0 * i : 1.0; });
   PointCloud2View v(c);
   const PointTimeField tf = v.time_field();
@@ -156,8 +189,10 @@ TEST(PointCloud2Access, LivoxOffsetTimeAndFastLioUnitOverride) {
 }
 
 TEST(PointCloud2Access, BigEndianAndOddDatatypesConvert) {
-  std::vector<PointField> f = {{"x", 0, PointField::kFloat64, 1}, {"y", 8, PointField::kInt16, 1},
-                               {"z", 10, PointField::kInt8, 1}, {"intensity", 11, PointField::kUint32, 1},
+  std::vector<PointField> f = {{"x", 0, PointField::kFloat64, 1},
+                               {"y", 8, PointField::kInt16, 1},
+                               {"z", 10, PointField::kInt8, 1},
+                               {"intensity", 11, PointField::kUint32, 1},
                                {"time", 15, PointField::kInt32, 1}};
   auto value = [](uint32_t i, std::size_t k) {
     const double v[] = {-1.25 * (i + 1), -300.0, -7.0, 4000000000.0, -5.0};
@@ -176,7 +211,8 @@ TEST(PointCloud2Access, BigEndianAndOddDatatypesConvert) {
 }
 
 TEST(PointCloud2Access, OrganisedCloudHonoursRowStepPadding) {
-  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1}, {"y", 4, PointField::kFloat32, 1},
+  auto c = make_cloud({{"x", 0, PointField::kFloat32, 1},
+                       {"y", 4, PointField::kFloat32, 1},
                        {"z", 8, PointField::kFloat32, 1}},
                       12, 4, [](uint32_t i, std::size_t) { return double(i); });
   // Re-pack as 2 rows of 2 points with 4 padding bytes per row.

@@ -127,16 +127,19 @@ TEST(Ros1Transcode, SupportedTypesAndLivoxPackages) {
     EXPECT_EQ(t.ros2_type, "livox_ros_driver2/msg/CustomMsg");
     EXPECT_EQ(t.cdr, encode_cdr(c));
   }
-  EXPECT_EQ(transcode_ros1_to_cdr("sensor_msgs/PointCloud2", encode_ros1(make_sample<msg::PointCloud2>()))
-                .cdr,
-            encode_cdr(make_sample<msg::PointCloud2>()));
-  EXPECT_EQ(transcode_ros1_to_cdr("geometry_msgs/PoseStamped", encode_ros1(make_sample<msg::PoseStamped>()))
+  EXPECT_EQ(
+      transcode_ros1_to_cdr("sensor_msgs/PointCloud2", encode_ros1(make_sample<msg::PointCloud2>()))
+          .cdr,
+      encode_cdr(make_sample<msg::PointCloud2>()));
+  EXPECT_EQ(transcode_ros1_to_cdr("geometry_msgs/PoseStamped",
+                                  encode_ros1(make_sample<msg::PoseStamped>()))
                 .cdr,
             encode_cdr(make_sample<msg::PoseStamped>(), Endian::kLittle));
-  const TranscodeResult be =
-      transcode_ros1_to_cdr("nav_msgs/Odometry", encode_ros1(make_sample<msg::Odometry>()), Endian::kBig);
+  const TranscodeResult be = transcode_ros1_to_cdr(
+      "nav_msgs/Odometry", encode_ros1(make_sample<msg::Odometry>()), Endian::kBig);
   EXPECT_EQ(be.cdr, encode_cdr(make_sample<msg::Odometry>(), Endian::kBig));
-  EXPECT_TRUE(transcode_ros1_to_cdr("tf/tfMessage", encode_ros1(make_sample<msg::TFMessage>())).status.ok());
+  EXPECT_TRUE(transcode_ros1_to_cdr("tf/tfMessage", encode_ros1(make_sample<msg::TFMessage>()))
+                  .status.ok());
   EXPECT_TRUE(is_ros1_transcodable("sensor_msgs/Imu"));
   EXPECT_TRUE(is_ros1_transcodable("tf2_msgs/TFMessage"));
   EXPECT_FALSE(is_ros1_transcodable("sensor_msgs/Image"));

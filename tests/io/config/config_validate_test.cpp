@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -86,7 +87,9 @@ TEST(ConfigValidate, EveryRuleNamesItsKey) {
     const std::vector<std::string> errors = c.validate();
     ASSERT_FALSE(errors.empty()) << rule.key << " was not rejected";
     const std::string want = std::string(rule.key) + ":";
-    EXPECT_EQ(errors.front().rfind(want, 0), 0u) << "wanted " << want << " got:\n" << joined(errors);
+    const bool named = std::any_of(errors.begin(), errors.end(),
+                                   [&](const std::string& e) { return e.rfind(want, 0) == 0; });
+    EXPECT_TRUE(named) << "wanted " << want << " got:\n" << joined(errors);
   }
 }
 

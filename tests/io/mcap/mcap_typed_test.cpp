@@ -198,6 +198,28 @@ TEST(McapTyped, CdrMessagesRoundTripWithSchemas) {
   }
 }
 
+void write_expected(const std::string& path, const std::vector<Written>& written) {
+  std::ofstream f(path);
+  f << "[\n";
+  for (size_t i = 0; i < written.size(); ++i) {
+    f << (i ? ",\n" : "") << "{\"topic\":\"" << written[i].topic << "\",\"log_time\":\""
+      << written[i].log_time_ns << "\",\"msg\":" << written[i].json << "}";
+  }
+  f << "\n]\n";
+}
+
+std::pair<int, std::string> run_verify(const std::filesystem::path& js, const std::string& mcap,
+                                       const std::string& expected, const TempDir& dir) {
+  const std::string log = dir.file("verify.log");
+  const std::string cmd = "node " + (js / "verify.mjs").string() + " " + mcap + " " + expected +
+                          " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream lf(log);
+  std::stringstream out;
+  out << lf.rdbuf();
+  return {rc, out.str()};
+}
+
 bool command_exists(const std::string& cmd) {
   return std::system(("command -v " + cmd + " > /dev/null 2>&1").c_str()) == 0;
 }
@@ -225,24 +247,22 @@ TEST(McapInterop, ReferenceTypeScriptReaderDecodesOurFiles) {
     const std::string mcap = dir.file(std::string(c.name) + ".mcap");
     const auto written = write_typed(mcap, wo);
     const std::string expected = dir.file(std::string(c.name) + ".json");
-    {
-      std::ofstream f(expected);
-      f << "[\n";
-      for (size_t i = 0; i < written.size(); ++i) {
-        f << (i ? ",\n" : "") << "{\"topic\":\"" << written[i].topic << "\",\"log_time\":\""
-          << written[i].log_time_ns << "\",\"msg\":" << written[i].json << "}";
-      }
-      f << "\n]\n";
+    write_expected(expected, written);
+    const auto [rc, out] = run_verify(js, mcap, expected, dir);
+    EXPECT_EQ(rc, 0) << c.name << ":\n" << out;
+    EXPECT_NE(out.find("OK"), std::string::npos) << out;
+    if (c.compression == BagCompression::kZstd) {
+      // Negative control: one changed field must make the checker fail.
+      auto wrong = written;
+      const auto at = wrong.front().json.find("livox_frame");
+      ASSERT_NE(at, std::string::npos);
+      wrong.front().json.replace(at, 11, "other_frame");
+      const std::string bad = dir.file("bad.json");
+      write_expected(bad, wrong);
+      const auto [bad_rc, bad_out] = run_verify(js, mcap, bad, dir);
+      EXPECT_NE(bad_rc, 0) << bad_out;
+      EXPECT_NE(bad_out.find("frame_id"), std::string::npos) << bad_out;
     }
-    const std::string log = dir.file("verify.log");
-    const std::string cmd = "node " + (js / "verify.mjs").string() + " " + mcap + " " + expected +
-                            " > " + log + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    std::ifstream lf(log);
-    std::stringstream out;
-    out << lf.rdbuf();
-    EXPECT_EQ(rc, 0) << c.name << ":\n" << out.str();
-    EXPECT_NE(out.str().find("OK"), std::string::npos) << out.str();
   }
 }
 
