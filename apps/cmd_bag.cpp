@@ -19,9 +19,12 @@ using io::BagError;
 
 const char* format_name(io::BagFormat f) {
   switch (f) {
-    case io::BagFormat::kSqlite3: return "sqlite3";
-    case io::BagFormat::kMcap: return "mcap";
-    case io::BagFormat::kRos1: return "ros1";
+    case io::BagFormat::kSqlite3:
+      return "sqlite3";
+    case io::BagFormat::kMcap:
+      return "mcap";
+    case io::BagFormat::kRos1:
+      return "ros1";
   }
   return "?";
 }
@@ -34,8 +37,8 @@ std::string format_time(int64_t t_ns) {
   std::tm tm{};
   gmtime_r(&tt, &tm);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%09lldZ (%lld ns)", tm.tm_year + 1900,
-                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%09lldZ (%lld ns)",
+                tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
                 static_cast<long long>(nsec), static_cast<long long>(t_ns));
   return buf;
 }
@@ -78,7 +81,8 @@ int run_info(const std::string& path) {
   for (const io::TopicInfo& t : reader->topics()) count += t.message_count;
   const int64_t duration_ns = reader->end_time_ns() - reader->start_time_ns();
   std::printf("Files:             %s\n", files.front().c_str());
-  for (size_t i = 1; i < files.size(); ++i) std::printf("                   %s\n", files[i].c_str());
+  for (size_t i = 1; i < files.size(); ++i)
+    std::printf("                   %s\n", files[i].c_str());
   std::printf("Bag size:          %s\n", human_bytes(total_bytes).c_str());
   std::printf("Storage id:        %s\n", format_name(reader->format()));
   std::printf("Duration:          %.9fs\n", duration_ns * 1e-9);
@@ -138,14 +142,15 @@ int run_convert(const ConvertArgs& a) {
     std::fprintf(stderr, "frlio bag convert: input issue: %s: %s\n", i.file.c_str(),
                  i.problem.c_str());
   }
-  std::printf("wrote %s (%s%s%s, %s): %llu of %llu messages; skipped %llu unsupported, %llu "
-              "undecodable, %llu kept despite inconsistencies\n",
-              a.out.c_str(), a.format.c_str(), a.format == "mcap" ? ", " : "",
-              a.format == "mcap" ? a.compression.c_str() : "", a.distro.c_str(),
-              static_cast<unsigned long long>(report.messages_written),
-              static_cast<unsigned long long>(report.messages_read),
-              static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(failed),
-              static_cast<unsigned long long>(report.inconsistent_kept));
+  std::printf(
+      "wrote %s (%s%s%s, %s): %llu of %llu messages; skipped %llu unsupported, %llu "
+      "undecodable, %llu kept despite inconsistencies\n",
+      a.out.c_str(), a.format.c_str(), a.format == "mcap" ? ", " : "",
+      a.format == "mcap" ? a.compression.c_str() : "", a.distro.c_str(),
+      static_cast<unsigned long long>(report.messages_written),
+      static_cast<unsigned long long>(report.messages_read),
+      static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(failed),
+      static_cast<unsigned long long>(report.inconsistent_kept));
   return 0;
 }
 
@@ -165,14 +170,16 @@ int guarded(const char* what, Fn&& fn) {
 }  // namespace
 
 void add_bag_commands(CLI::App& app, CommandStatus& status) {
-  CLI::App* bag = app.add_subcommand("bag", "Inspect and convert bags (rosbag2 sqlite3/MCAP, ROS 1)");
+  CLI::App* bag =
+      app.add_subcommand("bag", "Inspect and convert bags (rosbag2 sqlite3/MCAP, ROS 1)");
   bag->require_subcommand(1);
 
   auto path = std::make_shared<std::string>();
   CLI::App* info = bag->add_subcommand(
       "info", "Summarise a bag: files, storage, duration, start/end, topics with counts and rates");
   info->add_option("path", *path, "bag directory, .db3, .mcap or ROS 1 .bag")->required();
-  info->callback([path, &status] { status.exit_code = guarded("info", [&] { return run_info(*path); }); });
+  info->callback(
+      [path, &status] { status.exit_code = guarded("info", [&] { return run_info(*path); }); });
 
   auto args = std::make_shared<ConvertArgs>();
   CLI::App* convert = bag->add_subcommand(
@@ -191,8 +198,9 @@ void add_bag_commands(CLI::App& app, CommandStatus& status) {
   convert->add_option("--distro", args->distro, "target ROS 2 distribution (schema/metadata)")
       ->check(CLI::IsMember({"humble", "jazzy"}))
       ->capture_default_str();
-  convert->callback(
-      [args, &status] { status.exit_code = guarded("convert", [&] { return run_convert(*args); }); });
+  convert->callback([args, &status] {
+    status.exit_code = guarded("convert", [&] { return run_convert(*args); });
+  });
 }
 
 }  // namespace frlio::apps

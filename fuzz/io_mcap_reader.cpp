@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   frlio::io::McapReadOptions options;
-  options.max_chunk_bytes = uint64_t{64} << 20;  // keep single allocations inside fuzzer limits
+  options.max_chunk_bytes = uint64_t{64} << 20;  // keep allocations inside fuzzer limits
+  options.max_active_bytes = uint64_t{128} << 20;
   std::unique_ptr<frlio::io::McapReader> reader;
   try {
     reader = frlio::io::McapReader::open_memory(std::span<const uint8_t>(data, size), "fuzz.mcap",

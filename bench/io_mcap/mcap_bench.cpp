@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&n, args.data());
 
   const Dataset data = make_dataset(seconds);
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("frlio_bench_mcap_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("frlio_bench_mcap_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto payload = static_cast<int64_t>(data.payload_bytes);
 

@@ -2,8 +2,11 @@
 // against brute force and nanoflann's static KD-tree; memory per point as counters.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <vector>
@@ -52,7 +55,6 @@ std::vector<Rect> indoor_scene() {
 }
 
 Points sample_scene(std::size_t n, std::uint32_t seed) {
-  static_assert(sizeof(float) == 4);
   const auto rects = indoor_scene();
   std::vector<float> cum;
   float total = 0;
@@ -194,29 +196,79 @@ void BM_IkdDeleteBox(benchmark::State& state) {
   IkdTree tree;
   float x = 1.0f;
   std::size_t deleted = 0;
+  std::size_t rebuilt = 0;
   for (auto _ : state) {
     state.PauseTiming();
     tree.build(pts);
+    rebuilt -= tree.stats().rebuilt_points;
     x = x > 37.0f ? 1.0f : x + 3.0f;
     state.ResumeTiming();
     deleted += tree.delete_box(
         Eigen::AlignedBox3f(Eigen::Vector3f(x, -1, -1), Eigen::Vector3f(x + 1.0f, 26, 4)));
+    state.PauseTiming();
+    rebuilt += tree.stats().rebuilt_points;
+    state.ResumeTiming();
   }
   state.counters["deleted_per_op"] =
       static_cast<double>(deleted) / static_cast<double>(state.iterations());
+  state.counters["rebuilt_per_op"] =
+      static_cast<double>(rebuilt) / static_cast<double>(state.iterations());
 }
 
 /// FAST-LIO's cube move: the far 10 m of the hall in one box (~25% of the points).
 void BM_IkdDeleteFarSlab(benchmark::State& state) {
   const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
   IkdTree tree;
+  std::size_t rebuilt = 0;
+  std::size_t deleted = 0;
   for (auto _ : state) {
     state.PauseTiming();
     tree.build(pts);
+    rebuilt -= tree.stats().rebuilt_points;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(tree.delete_box(
-        Eigen::AlignedBox3f(Eigen::Vector3f(30, -1, -1), Eigen::Vector3f(41, 26, 4))));
+    deleted += tree.delete_box(
+        Eigen::AlignedBox3f(Eigen::Vector3f(30, -1, -1), Eigen::Vector3f(41, 26, 4)));
+    state.PauseTiming();
+    rebuilt += tree.stats().rebuilt_points;
+    state.ResumeTiming();
   }
+  state.counters["deleted_per_op"] =
+      static_cast<double>(deleted) / static_cast<double>(state.iterations());
+  state.counters["rebuilt_per_op"] =
+      static_cast<double>(rebuilt) / static_cast<double>(state.iterations());
+}
+
+/// Resident set size from /proc/self/statm (bytes); 0 when unavailable.
+double rss_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages_total = 0;
+  long pages_resident = 0;
+  if (!(statm >> pages_total >> pages_resident)) return 0.0;
+  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+/// Measured memory: RSS growth while a tree of range(0) points is built (state.range(1) = 0)
+/// or grown by 1000-point insertions (1), divided by the number of points.
+void BM_IkdMemory(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto pts = sample_scene(n, 1);
+  double per_point = 0.0;
+  double accounted = 0.0;
+  for (auto _ : state) {
+    const double before = rss_bytes();
+    IkdTree tree;
+    if (state.range(1) == 0) {
+      tree.build(pts);
+    } else {
+      for (std::size_t b = 0; b < n; b += 1000) {
+        tree.add_points(std::span(pts).subspan(b, std::min<std::size_t>(1000, n - b)), false);
+      }
+    }
+    per_point = (rss_bytes() - before) / static_cast<double>(n);
+    accounted = static_cast<double>(tree.stats().memory_bytes) / static_cast<double>(n);
+  }
+  state.counters["rss_bytes_per_point"] = per_point;
+  state.counters["pool_bytes_per_point"] = accounted;
 }
 
 #ifdef FRLIO_HAVE_NANOFLANN
@@ -293,5 +345,11 @@ BENCHMARK(BM_IkdDeleteFarSlab)
     ->Arg(1'000'000)
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(10);
+
+BENCHMARK(BM_IkdMemory)
+    ->Args({1'000'000, 0})
+    ->Args({1'000'000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 #include "core/imu_init.hpp"
 #include "core/scan_registration.hpp"
 #include "core/scan_trajectory.hpp"
@@ -19,17 +18,28 @@ namespace frlio::core {
 
 std::string_view to_string(ScanStatus s) {
   switch (s) {
-    case ScanStatus::kInitialising: return "initialising";
-    case ScanStatus::kInitialised: return "initialised";
-    case ScanStatus::kRejectedInitMotion: return "rejected-init-motion";
-    case ScanStatus::kRejectedInitAccel: return "rejected-init-accel";
-    case ScanStatus::kMapInitialised: return "map-initialised";
-    case ScanStatus::kOk: return "ok";
-    case ScanStatus::kDegraded: return "degraded";
-    case ScanStatus::kNoEffectivePoints: return "no-effective-points";
-    case ScanStatus::kTooFewPoints: return "too-few-points";
-    case ScanStatus::kImuGap: return "imu-gap";
-    case ScanStatus::kStaleScan: return "stale-scan";
+    case ScanStatus::kInitialising:
+      return "initialising";
+    case ScanStatus::kInitialised:
+      return "initialised";
+    case ScanStatus::kRejectedInitMotion:
+      return "rejected-init-motion";
+    case ScanStatus::kRejectedInitAccel:
+      return "rejected-init-accel";
+    case ScanStatus::kMapInitialised:
+      return "map-initialised";
+    case ScanStatus::kOk:
+      return "ok";
+    case ScanStatus::kDegraded:
+      return "degraded";
+    case ScanStatus::kNoEffectivePoints:
+      return "no-effective-points";
+    case ScanStatus::kTooFewPoints:
+      return "too-few-points";
+    case ScanStatus::kImuGap:
+      return "imu-gap";
+    case ScanStatus::kStaleScan:
+      return "stale-scan";
   }
   return "unknown";
 }
@@ -98,8 +108,8 @@ struct Estimator::Impl {
 
   // Per-scan buffers, reused (allocation-free once warm).
   ScanTrajectory trajectory;
-  std::vector<Eigen::Vector3f> deskewed;   // LiDAR frame at scan end
-  std::vector<Eigen::Vector3f> down;       // voxel-filtered, LiDAR frame
+  std::vector<Eigen::Vector3f> deskewed;  // LiDAR frame at scan end
+  std::vector<Eigen::Vector3f> down;      // voxel-filtered, LiDAR frame
   std::vector<Eigen::Vector3f> down_world;
   RegistrationWorkspace registration;
   VoxelFilter voxel;
@@ -243,9 +253,10 @@ void Estimator::Impl::update(ScanResult& out) {
 void Estimator::Impl::insert_into_map(int64_t t_ns) {
   transform_down(x);
   const bool initial_phase = 1e-9 * double(t_ns - map_built_t_ns) < params.init_insert_time_s;
-  map::plan_map_insertion(down_world,
-                          std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()),
-                          insertion, initial_phase, plan);
+  map::plan_map_insertion(
+      down_world,
+      std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()), insertion,
+      initial_phase, plan);
   map::apply_map_insertion(tree, plan);
 }
 
@@ -284,7 +295,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   out.timings.propagate_us = elapsed_us(t_start, t_prop);
 
   counters.points_dropped_invalid += deskew_to_end(scan.points, trajectory, x, deskewed);
-  voxel.apply(deskewed, params.filter_size_surf_m, down);
+  voxel.apply(deskewed, params.filter_size_surf_m, down, params.scan_voxel);
   out.input_points = static_cast<int>(deskewed.size());
   out.downsampled_points = static_cast<int>(down.size());
   const Clock::time_point t_deskew = Clock::now();
@@ -329,7 +340,9 @@ Estimator::~Estimator() = default;
 Estimator::Estimator(Estimator&&) noexcept = default;
 Estimator& Estimator::operator=(Estimator&&) noexcept = default;
 
-void Estimator::add_imu(const ImuSample& sample) { impl_->add_imu(sample); }
+void Estimator::add_imu(const ImuSample& sample) {
+  impl_->add_imu(sample);
+}
 
 ScanResult Estimator::process_scan(const LidarScan& scan) {
   ScanResult out;
@@ -337,16 +350,34 @@ ScanResult Estimator::process_scan(const LidarScan& scan) {
   return out;
 }
 
-void Estimator::process_scan(const LidarScan& scan, ScanResult& out) { impl_->process(scan, out); }
+void Estimator::process_scan(const LidarScan& scan, ScanResult& out) {
+  impl_->process(scan, out);
+}
 
-bool Estimator::initialised() const { return impl_->initialised; }
-const NavState& Estimator::state() const { return impl_->x; }
-const StateMatrix& Estimator::covariance() const { return impl_->P; }
-const AccelNormaliser& Estimator::accel_normaliser() const { return impl_->normaliser; }
-const EstimatorParams& Estimator::params() const { return impl_->params; }
-EstimatorCounters Estimator::counters() const { return impl_->counters; }
-std::vector<Eigen::Vector3f> Estimator::map_points() const { return impl_->tree.flatten(); }
-std::size_t Estimator::map_size() const { return impl_->tree.size(); }
+bool Estimator::initialised() const {
+  return impl_->initialised;
+}
+const NavState& Estimator::state() const {
+  return impl_->x;
+}
+const StateMatrix& Estimator::covariance() const {
+  return impl_->P;
+}
+const AccelNormaliser& Estimator::accel_normaliser() const {
+  return impl_->normaliser;
+}
+const EstimatorParams& Estimator::params() const {
+  return impl_->params;
+}
+EstimatorCounters Estimator::counters() const {
+  return impl_->counters;
+}
+std::vector<Eigen::Vector3f> Estimator::map_points() const {
+  return impl_->tree.flatten();
+}
+std::size_t Estimator::map_size() const {
+  return impl_->tree.size();
+}
 
 void Estimator::reset() {
   const EstimatorParams p = impl_->params;

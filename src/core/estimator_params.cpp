@@ -9,8 +9,12 @@
 namespace frlio::core {
 namespace {
 
-bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
-bool finite_non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+bool finite_positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
+bool finite_non_negative(double v) {
+  return std::isfinite(v) && v >= 0.0;
+}
 
 }  // namespace
 

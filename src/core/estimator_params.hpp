@@ -12,6 +12,12 @@ namespace frlio::core {
 /// How raw accelerometer values are scaled to m/s² (decided once at init, shared by every user).
 enum class AccelerationUnit { kAuto, kG, kMetersPerSecond2 };
 
+/// Which point represents a voxel of the deskewed scan (mapping.filter_size_surf).
+enum class VoxelRepresentative {
+  kCentroid,         ///< PCL VoxelGrid / FAST-LIO: the mean (off-surface at edges and corners)
+  kNearestToCentre,  ///< the real point nearest the voxel centre (always on a surface)
+};
+
 /// IMU noise, per-sample variances as FAST-LIO defines them (mapping.acc_cov, ...).
 struct ImuNoiseParams {
   double acc_cov = 0.1;     ///< mapping.acc_cov
@@ -20,27 +26,28 @@ struct ImuNoiseParams {
   double b_gyr_cov = 1e-4;  ///< mapping.b_gyr_cov
   /// false (FAST-LIO): the covs are per-sample variances and Δt sits inside F_w, so the added
   /// covariance per step is cov·Δt² (IMU-rate dependent). true: the covs are continuous white-
-  /// noise densities (units²/Hz) and the step adds cov·Δt (rate independent). See docs/estimator.md.
+  /// noise densities (units²/Hz) and the step adds cov·Δt (rate independent). See
+  /// docs/estimator.md.
   bool continuous_time = false;
 };
 
 /// LiDAR pose in the IMU frame: p_i = R_i_l p_l + t_i_l (Mid-360 defaults).
 struct ExtrinsicParams {
-  Eigen::Vector3d t_i_l_m{-0.011, -0.02329, 0.04412};     ///< mapping.extrinsic_T
-  Eigen::Matrix3d R_i_l = Eigen::Matrix3d::Identity();   ///< mapping.extrinsic_R (row-major in YAML)
-  bool estimate_online = false;                          ///< mapping.extrinsic_est_en
+  Eigen::Vector3d t_i_l_m{-0.011, -0.02329, 0.04412};   ///< mapping.extrinsic_T
+  Eigen::Matrix3d R_i_l = Eigen::Matrix3d::Identity();  ///< mapping.extrinsic_R (row-major in YAML)
+  bool estimate_online = false;                         ///< mapping.extrinsic_est_en
 };
 
 /// Static initialisation (ours: FAST-LIO has no motion check and no levelling).
 struct InitParams {
-  double duration_s = 1.0;                ///< static window collected before init
-  int min_samples = 100;                  ///< at least this many IMU samples
-  double max_gyro_std_rad_s = 0.05;       ///< above: "moving during init", refused and reported
-  double max_acc_std_ratio = 0.05;        ///< acc std (vector, ≥ norm std) / mean norm above: moving
-  double max_gyro_bias_rad_s = 0.1;       ///< |mean gyro| above: rotating, not a bias
-  bool gravity_align = true;              ///< level the world frame (z up), as PX4 expects
+  double duration_s = 1.0;           ///< static window collected before init
+  int min_samples = 100;             ///< at least this many IMU samples
+  double max_gyro_std_rad_s = 0.05;  ///< above: "moving during init", refused and reported
+  double max_acc_std_ratio = 0.05;   ///< acc std (vector, ≥ norm std) / mean norm above: moving
+  double max_gyro_bias_rad_s = 0.1;  ///< |mean gyro| above: rotating, not a bias
+  bool gravity_align = true;         ///< level the world frame (z up), as PX4 expects
   AccelerationUnit acc_unit = AccelerationUnit::kAuto;
-  double gravity_m_s2 = 9.80665;          ///< magnitude the S2 gravity is held at
+  double gravity_m_s2 = 9.80665;  ///< magnitude the S2 gravity is held at
   /// FAST-LIO's 9.81/|ā| rescale (absorbs acc scale error); false: pure unit factor (1 or g).
   bool rescale_acc_to_gravity = true;
 };
@@ -62,29 +69,30 @@ struct EstimatorParams {
   ImuNoiseParams imu_noise;
   ExtrinsicParams extrinsic;
   InitParams init;
-  int max_iteration = 3;                  ///< mapping.max_iteration (passes = max_iteration + 1)
-  double filter_size_surf_m = 0.5;        ///< mapping.filter_size_surf (scan voxel)
-  double filter_size_map_m = 0.5;         ///< mapping.filter_size_map (map voxel)
-  double det_range_m = 40.0;              ///< mapping.det_range
-  double cube_side_length_m = 200.0;      ///< mapping.cube_side_length (must be > 3 det_range; the
-                                          ///< cube moves within 1.5 det_range of a face)
-  double laser_point_cov = 0.001;         ///< measurement variance, m²
-  int num_neighbors = 5;                  ///< plane fit neighbours
-  double max_neighbor_sq_dist_m2 = 5.0;   ///< 5th neighbour farther: no plane
-  double plane_threshold_m = 0.1;         ///< neighbour off the plane: no plane
-  double convergence_eps = 0.001;         ///< per-component increment bound
+  int max_iteration = 3;                 ///< mapping.max_iteration (passes = max_iteration + 1)
+  VoxelRepresentative scan_voxel = VoxelRepresentative::kNearestToCentre;
+  double filter_size_surf_m = 0.5;       ///< mapping.filter_size_surf (scan voxel)
+  double filter_size_map_m = 0.5;        ///< mapping.filter_size_map (map voxel)
+  double det_range_m = 40.0;             ///< mapping.det_range
+  double cube_side_length_m = 200.0;     ///< mapping.cube_side_length (must be > 3 det_range; the
+                                         ///< cube moves within 1.5 det_range of a face)
+  double laser_point_cov = 0.001;        ///< measurement variance, m²
+  int num_neighbors = 5;                 ///< plane fit neighbours
+  double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
+  double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
+  double convergence_eps = 0.001;        ///< per-component increment bound
   double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
   InitialCovarianceParams initial_cov;
   /// Point accepted if |r| < residual_gate_factor·sqrt(range): FAST-LIO's 1 − 0.9|r|/√range > 0.9
   /// is factor 1/9.
   double residual_gate_factor = 1.0 / 9.0;
-  double init_insert_time_s = 0.1;       ///< first scans: insertion skips the voxel test
-  double max_imu_gap_s = 0.05;           ///< IMU may end at most this before scan end (extrapolated)
+  double init_insert_time_s = 0.1;  ///< first scans: insertion skips the voxel test
+  double max_imu_gap_s = 0.05;      ///< IMU may end at most this before scan end (extrapolated)
   /// Degenerate if min eigenvalue of HᵀH position block (Σ n nᵀ over effective points) is below.
   double degeneracy_min_eig_position = 10.0;
   /// Degenerate if min eigenvalue of HᵀH rotation block (m²) is below.
   double degeneracy_min_eig_rotation = 10.0;
-  std::size_t max_imu_buffer = 4000;     ///< IMU samples buffered without scans (then oldest dropped)
+  std::size_t max_imu_buffer = 4000;  ///< IMU samples buffered without scans (then oldest dropped)
 
   /// Empty when valid, else "key: reason" naming the first bad key (FAST-LIO key names).
   [[nodiscard]] std::string validate() const;

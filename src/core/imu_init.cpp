@@ -61,7 +61,8 @@ InitResult static_init(std::span<const ImuSample> samples, const InitParams& par
     r.outcome = InitOutcome::kBadAccel;
     return r;
   }
-  if (st.gyro_std_rad_s > params.max_gyro_std_rad_s || st.acc_std_ratio > params.max_acc_std_ratio ||
+  if (st.gyro_std_rad_s > params.max_gyro_std_rad_s ||
+      st.acc_std_ratio > params.max_acc_std_ratio ||
       st.mean_gyro_rad_s.norm() > params.max_gyro_bias_rad_s) {
     r.outcome = InitOutcome::kMoving;
     return r;

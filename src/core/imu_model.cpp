@@ -25,8 +25,7 @@ AccelNormaliser AccelNormaliser::from_static_mean(double mean_norm_raw, Accelera
   return n;
 }
 
-ImuInput midpoint_input(const ImuSample& a, const ImuSample& b,
-                        const AccelNormaliser& normaliser) {
+ImuInput midpoint_input(const ImuSample& a, const ImuSample& b, const AccelNormaliser& normaliser) {
   ImuInput u;
   u.gyro_rad_s = 0.5 * (a.gyro_rad_s + b.gyro_rad_s);
   u.acc_m_s2 = normaliser.to_m_s2(0.5 * (a.acc_raw + b.acc_raw));
@@ -89,7 +88,8 @@ Eigen::Matrix<double, 12, 12> process_noise(const ImuNoiseParams& noise, double 
   const double s = noise.continuous_time ? 1.0 / std::max(dt_s, 1e-9) : 1.0;
   Eigen::Matrix<double, 12, 1> q;
   q << Eigen::Vector3d::Constant(noise.gyr_cov * s), Eigen::Vector3d::Constant(noise.acc_cov * s),
-      Eigen::Vector3d::Constant(noise.b_gyr_cov * s), Eigen::Vector3d::Constant(noise.b_acc_cov * s);
+      Eigen::Vector3d::Constant(noise.b_gyr_cov * s),
+      Eigen::Vector3d::Constant(noise.b_acc_cov * s);
   return q.asDiagonal();
 }
 

@@ -68,8 +68,7 @@ struct PropagationJacobians {
 
 /// Per-step process noise covariance Q (12×12, diagonal) in the convention of `noise`
 /// (FAST-LIO's per-sample variances with Δt inside F_w, or continuous densities; see docs).
-[[nodiscard]] Eigen::Matrix<double, 12, 12> process_noise(const ImuNoiseParams& noise,
-                                                          double dt_s);
+[[nodiscard]] Eigen::Matrix<double, 12, 12> process_noise(const ImuNoiseParams& noise, double dt_s);
 
 /// State and covariance one step forward: P ← F_x P F_xᵀ + F_w Q F_wᵀ.
 void propagate_with_covariance(NavState& x, StateMatrix& P, const ImuInput& u, double dt_s,

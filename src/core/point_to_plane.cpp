@@ -22,7 +22,7 @@ bool fit_plane(std::span<const Eigen::Vector3f> points, double threshold_m, Plan
     scatter.noalias() += q * q.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(scatter);  // ascending eigenvalues
+  es.computeDirect(scatter);            // ascending eigenvalues
   constexpr double kMinSpread2 = 1e-4;  // (1 cm)² per point in the second direction
   if (!(es.eigenvalues()(1) > kMinSpread2 * double(k))) return false;
   const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();

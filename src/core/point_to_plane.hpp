@@ -29,7 +29,9 @@ struct Plane {
 /// ∂r/∂δx for the first 12 error-state columns [p, θ, θ_il, t_il] (the rest are zero):
 /// nᵀ, ([p_i]× R_w_iᵀ n)ᵀ, ([p_l]× R_i_lᵀ R_w_iᵀ n)ᵀ, (R_w_iᵀ n)ᵀ with p_i = R_i_l p_l + t_i_l.
 /// The extrinsic columns are zero unless with_extrinsic.
-[[nodiscard]] Eigen::Matrix<double, kMeasDim, 1> point_to_plane_jacobian(
-    const NavState& x, const Eigen::Vector3d& p_l, const Eigen::Vector3d& n, bool with_extrinsic);
+[[nodiscard]] Eigen::Matrix<double, kMeasDim, 1> point_to_plane_jacobian(const NavState& x,
+                                                                         const Eigen::Vector3d& p_l,
+                                                                         const Eigen::Vector3d& n,
+                                                                         bool with_extrinsic);
 
 }  // namespace frlio::core

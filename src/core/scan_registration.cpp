@@ -56,8 +56,8 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
         map::KnnResult& nb = ws.neighbours[i];
         tree.knn(p_w.cast<float>(), k, max_dist, nb);
         ws.selected[i] = static_cast<int>(nb.points.size()) >= k &&
-                      fit_plane(std::span<const Eigen::Vector3f>(nb.points.data(), k),
-                                params.plane_threshold_m, ws.planes[i]);
+                         fit_plane(std::span<const Eigen::Vector3f>(nb.points.data(), k),
+                                   params.plane_threshold_m, ws.planes[i]);
       }
       if (ws.selected[i] == 0) continue;
       const double r = ws.planes[i].n.dot(p_w) + ws.planes[i].d;

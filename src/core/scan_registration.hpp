@@ -24,10 +24,10 @@ struct RegistrationWorkspace {
 };
 
 struct RegistrationOutcome {
-  bool updated = false;     ///< at least one pass had effective points
-  int iterations = 0;       ///< passes run
-  bool converged = false;   ///< stopped on the second converged pass
-  int effective_points = 0; ///< of the last fused pass
+  bool updated = false;         ///< at least one pass had effective points
+  int iterations = 0;           ///< passes run
+  bool converged = false;       ///< stopped on the second converged pass
+  int effective_points = 0;     ///< of the last fused pass
   double min_eig_position = 0;  ///< smallest eigenvalue of HᵀH's position block (last pass)
   double min_eig_rotation = 0;  ///< same, rotation block (m²)
 };

@@ -72,7 +72,9 @@ Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& theta) {
   return Eigen::Matrix3d::Identity() + 0.5 * K + c * K * K;
 }
 
-Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& theta) { return right_jacobian(-theta); }
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& theta) {
+  return right_jacobian(-theta);
+}
 
 Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& theta) {
   return right_jacobian_inverse(-theta);

@@ -20,7 +20,7 @@ uint64_t cell(float v, double inv_leaf) {
 }  // namespace
 
 void VoxelFilter::apply(std::span<const Eigen::Vector3f> in, double leaf_m,
-                        std::vector<Eigen::Vector3f>& out) {
+                        std::vector<Eigen::Vector3f>& out, VoxelRepresentative mode) {
   out.clear();
   keys_.clear();
   const double inv = 1.0 / leaf_m;
@@ -35,11 +35,26 @@ void VoxelFilter::apply(std::span<const Eigen::Vector3f> in, double leaf_m,
   while (i < keys_.size()) {
     std::size_t j = i;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    const Eigen::Vector3f& first = in[keys_[i].second];
+    const Eigen::Vector3d centre =
+        ((first.cast<double>() * inv).array().floor() + 0.5).matrix() * leaf_m;
+    uint32_t best = keys_[i].second;
+    double best_d2 = INFINITY;
     while (j < keys_.size() && keys_[j].first == keys_[i].first) {
-      sum += in[keys_[j].second].cast<double>();
+      const Eigen::Vector3d q = in[keys_[j].second].cast<double>();
+      sum += q;
+      const double d2 = (q - centre).squaredNorm();
+      if (d2 < best_d2) {  // strict: the earliest index wins ties (deterministic)
+        best_d2 = d2;
+        best = keys_[j].second;
+      }
       ++j;
     }
-    out.push_back((sum / double(j - i)).cast<float>());
+    if (mode == VoxelRepresentative::kCentroid) {
+      out.push_back((sum / double(j - i)).cast<float>());
+    } else {
+      out.push_back(in[best]);
+    }
     i = j;
   }
 }

@@ -9,14 +9,16 @@
 
 #include <Eigen/Core>
 
+#include "core/estimator_params.hpp"
+
 namespace frlio::core {
 
 class VoxelFilter {
  public:
-  /// One point per occupied voxel of side leaf_m (origin-anchored grid): the voxel centroid.
-  /// Output in voxel-key order (independent of input order within a voxel up to rounding of
-  /// the sum, which follows input order). Non-finite input points are dropped.
-  void apply(std::span<const Eigen::Vector3f> in, double leaf_m, std::vector<Eigen::Vector3f>& out);
+  /// One point per occupied voxel of side leaf_m (origin-anchored grid), in voxel-key order.
+  /// Non-finite input points are dropped.
+  void apply(std::span<const Eigen::Vector3f> in, double leaf_m, std::vector<Eigen::Vector3f>& out,
+             VoxelRepresentative mode = VoxelRepresentative::kNearestToCentre);
 
  private:
   std::vector<std::pair<uint64_t, uint32_t>> keys_;

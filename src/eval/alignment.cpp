@@ -8,8 +8,10 @@
 
 namespace frlio::eval {
 
-RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst) {
-  if (src.size() != dst.size()) throw std::invalid_argument("align_rigid: src and dst sizes differ");
+RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src,
+                           std::span<const Eigen::Vector3d> dst) {
+  if (src.size() != dst.size())
+    throw std::invalid_argument("align_rigid: src and dst sizes differ");
   RigidAlignment out;
   out.count = src.size();
   if (src.empty()) {
@@ -47,7 +49,8 @@ RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src, std::span<const
 }
 
 void OnsetOptions::validate() const {
-  if (!(speed_threshold_mps >= 0)) throw std::invalid_argument("onset.speed_threshold_mps must be >= 0");
+  if (!(speed_threshold_mps >= 0))
+    throw std::invalid_argument("onset.speed_threshold_mps must be >= 0");
   if (!(sustain_s >= 0)) throw std::invalid_argument("onset.sustain_s must be >= 0");
 }
 

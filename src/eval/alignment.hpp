@@ -19,7 +19,8 @@ struct RigidAlignment {
   std::string problem;  ///< why not well conditioned (empty otherwise)
 };
 
-RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst);
+RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src,
+                           std::span<const Eigen::Vector3d> dst);
 
 struct OnsetOptions {
   double speed_threshold_mps = 0.1;  ///< paper: GT speed > 0.1 m/s ...

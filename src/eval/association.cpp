@@ -14,8 +14,10 @@ std::optional<size_t> bracket(size_t n, TimeOf time_of, int64_t q) {
   size_t lo = 0, hi = n - 1;  // invariant: time_of(lo) <= q <= time_of(hi)
   while (hi - lo > 1) {
     const size_t mid = lo + (hi - lo) / 2;
-    if (time_of(mid) <= q) lo = mid;
-    else hi = mid;
+    if (time_of(mid) <= q)
+      lo = mid;
+    else
+      hi = mid;
   }
   return lo;
 }
@@ -32,7 +34,8 @@ void AssociationOptions::validate() const {
 std::optional<PoseSample> interpolate_pose(std::span<const PoseSample> gt, int64_t t_ns,
                                            int64_t max_gap_ns, bool* outside) {
   if (outside != nullptr) *outside = false;
-  const auto k = bracket(gt.size(), [&](size_t i) { return gt[i].t_ns; }, t_ns);
+  const auto k = bracket(
+      gt.size(), [&](size_t i) { return gt[i].t_ns; }, t_ns);
   if (!k) {
     if (outside != nullptr) *outside = true;
     return std::nullopt;
@@ -53,7 +56,8 @@ std::optional<PoseSample> interpolate_pose(std::span<const PoseSample> gt, int64
 std::optional<Eigen::Vector3d> interpolate_vector(std::span<const int64_t> t_ns,
                                                   std::span<const Eigen::Vector3d> values,
                                                   int64_t query_ns, int64_t max_gap_ns) {
-  const auto k = bracket(t_ns.size(), [&](size_t i) { return t_ns[i]; }, query_ns);
+  const auto k = bracket(
+      t_ns.size(), [&](size_t i) { return t_ns[i]; }, query_ns);
   if (!k) return std::nullopt;
   if (t_ns[*k] == query_ns || *k + 1 >= t_ns.size()) return values[*k];
   if (t_ns[*k + 1] == query_ns) return values[*k + 1];
@@ -93,7 +97,8 @@ PoseSample apply_extrinsic(const PoseSample& pose_w_e, const Eigen::Isometry3d& 
 }
 
 std::vector<PoseSample> transform_poses(std::span<const PoseSample> poses,
-                                        const Eigen::Matrix3d& R_a_b, const Eigen::Vector3d& t_a_b) {
+                                        const Eigen::Matrix3d& R_a_b,
+                                        const Eigen::Vector3d& t_a_b) {
   const Eigen::Quaterniond q_a_b(R_a_b);
   std::vector<PoseSample> out;
   out.reserve(poses.size());

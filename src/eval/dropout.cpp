@@ -21,9 +21,11 @@ const PoseSample* held(std::span<const PoseSample> est, int64_t t) {
 }  // namespace
 
 void DropoutOptions::validate() const {
-  if (window.end_ns < window.start_ns) throw std::invalid_argument("dropout window ends before it starts");
+  if (window.end_ns < window.start_ns)
+    throw std::invalid_argument("dropout window ends before it starts");
   if (!(pre_window_s > 0)) throw std::invalid_argument("dropout.pre_window_s must be > 0");
-  if (!(reconverge_factor > 0)) throw std::invalid_argument("dropout.reconverge_factor must be > 0");
+  if (!(reconverge_factor > 0))
+    throw std::invalid_argument("dropout.reconverge_factor must be > 0");
 }
 
 DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,

@@ -22,14 +22,14 @@ struct DropoutOptions {
 struct DropoutResult {
   TimeWindow window;
   bool valid = false;
-  std::string problem;                ///< why not valid (no estimate before the window, ...)
-  double error_at_start_m = 0;        ///< |e(start)|
-  double error_at_end_m = 0;          ///< |e(end)|
-  double drift_m = 0;                 ///< |e(end)| − |e(start)|
+  std::string problem;          ///< why not valid (no estimate before the window, ...)
+  double error_at_start_m = 0;  ///< |e(start)|
+  double error_at_end_m = 0;    ///< |e(end)|
+  double drift_m = 0;           ///< |e(end)| − |e(start)|
   Eigen::Vector3d drift_vector_m = Eigen::Vector3d::Zero();  ///< e(end) − e(start)
-  double max_error_in_window_m = 0;   ///< max |e(t)|, t in [start, end]
-  double pre_level_m = 0;             ///< RMS |e| over the pre-window
-  std::optional<double> reconverge_s; ///< first t ≥ end with |e| ≤ factor·pre_level, minus end
+  double max_error_in_window_m = 0;                          ///< max |e(t)|, t in [start, end]
+  double pre_level_m = 0;                                    ///< RMS |e| over the pre-window
+  std::optional<double> reconverge_s;  ///< first t ≥ end with |e| ≤ factor·pre_level, minus end
   /// Held error trace around the window (gt stamps in [start − 2 s, end + 3 s]) for plots.
   std::vector<int64_t> t_ns;
   std::vector<double> error_m;

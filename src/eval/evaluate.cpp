@@ -104,8 +104,8 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
     const std::vector<PoseSample> aligned_pairs = transform_poses(a.est, R, tr);
     r.ate = compute_ate(aligned_pairs, a.gt);
     for (double delta : config.rpe_deltas_s) {
-      r.rpe.push_back(compute_rpe(aligned_pairs, a.gt,
-                                  {delta, config.rpe_tolerance_s, config.rpe_all_pairs}));
+      r.rpe.push_back(
+          compute_rpe(aligned_pairs, a.gt, {delta, config.rpe_tolerance_s, config.rpe_all_pairs}));
     }
     // Aligned full trajectory (extrinsic + offset applied as in the association) for plots and
     // dropout analysis, where unmatched stamps matter too.
@@ -123,13 +123,15 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
           compare_velocity(est.velocity, report.gt_body_velocity, offset, gap, "mocap-savgol");
       if (!gt.velocity.empty()) {
         std::vector<VelocitySample> truth(gt.velocity.size());
-        for (size_t k = 0; k < truth.size(); ++k) truth[k] = {gt.velocity[k].t_ns, gt.velocity[k].v_b};
+        for (size_t k = 0; k < truth.size(); ++k)
+          truth[k] = {gt.velocity[k].t_ns, gt.velocity[k].v_b};
         r.velocity_vs_sim = compare_velocity(est.velocity, truth, offset, gap, "simulator");
       }
       if (!est.velocity_raw.empty()) r.filter_noise = filter_noise(est.velocity, est.velocity_raw);
       if (config.association.T_est_gt && !config.association.T_est_gt->translation().isZero()) {
-        r.warnings.push_back("velocity is compared in the estimate body frame without the lever-arm "
-                             "term ω × r of the extrinsic translation");
+        r.warnings.push_back(
+            "velocity is compared in the estimate body frame without the lever-arm "
+            "term ω × r of the extrinsic translation");
       }
     }
     if (!est.header_stamps_ns.empty()) {
@@ -139,7 +141,8 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
       for (size_t k = 0; k < stamps.size(); ++k) stamps[k] = est.poses[k].t_ns;
       r.header_intervals = compute_interval_stats(stamps);
     }
-    if (!est.receive_stamps_ns.empty()) r.receive_intervals = compute_interval_stats(est.receive_stamps_ns);
+    if (!est.receive_stamps_ns.empty())
+      r.receive_intervals = compute_interval_stats(est.receive_stamps_ns);
     for (const DropoutOptions& d : config.dropouts) {
       r.dropouts.push_back(analyze_dropout(r.aligned, gt.poses, d));
       if (!r.dropouts.back().problem.empty()) {

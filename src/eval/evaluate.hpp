@@ -25,7 +25,7 @@ struct EvalConfig {
   std::vector<double> rpe_deltas_s = {1.0};
   double rpe_tolerance_s = -1.0;  ///< see RpeOptions::tolerance_s
   bool rpe_all_pairs = false;
-  SavitzkyGolayOptions savgol;    ///< mocap velocity (21 taps, order 3)
+  SavitzkyGolayOptions savgol;  ///< mocap velocity (21 taps, order 3)
   std::vector<DropoutOptions> dropouts;
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
@@ -33,7 +33,7 @@ struct EvalConfig {
 /// How an estimate was aligned.
 struct AlignmentInfo {
   AlignMode mode = AlignMode::kNone;
-  TimeWindow window;  ///< pairs used (onset mode)
+  TimeWindow window;         ///< pairs used (onset mode)
   RigidAlignment transform;  ///< T_gt_est applied to the estimate
 };
 

@@ -109,23 +109,28 @@ GroundTruth load_ground_truth(const GroundTruthSource& source) {
 std::vector<TrueVelocitySample> load_true_velocity_csv(const std::string& path) {
   const io::CsvTable table = io::read_csv(path);
   const auto t = time_column(table, path, kTimeSeconds, kTimeNs);
-  if (!t) throw std::runtime_error(path + ": no time column (t, t_s or t_ns); columns: " + columns_of(table));
+  if (!t)
+    throw std::runtime_error(path +
+                             ": no time column (t, t_s or t_ns); columns: " + columns_of(table));
   const auto v_b = vector_columns(table, {{"vx_b", "vy_b", "vz_b"},
                                           {"v_b_x", "v_b_y", "v_b_z"},
                                           {"vbx", "vby", "vbz"},
                                           {"v_bx", "v_by", "v_bz"},
-                                          {"vx_body", "vy_body", "vz_body"}});
+                                          {"vx_body", "vy_body", "vz_body"},
+                                          {"vx_i", "vy_i", "vz_i"},
+                                          {"v_i_x", "v_i_y", "v_i_z"}});
   if (!v_b) {
-    throw std::runtime_error(path + ": no body-velocity columns (vx_b vy_b vz_b); columns: " +
-                             columns_of(table));
+    throw std::runtime_error(
+        path + ": no body-velocity columns (vx_b vy_b vz_b); columns: " + columns_of(table));
   }
   const auto w_b = vector_columns(table, {{"wx_b", "wy_b", "wz_b"},
                                           {"w_b_x", "w_b_y", "w_b_z"},
                                           {"wx", "wy", "wz"},
-                                          {"w_bx", "w_by", "w_bz"}});
-  const auto v_w = vector_columns(table, {{"vx_w", "vy_w", "vz_w"},
-                                          {"v_w_x", "v_w_y", "v_w_z"},
-                                          {"v_wx", "v_wy", "v_wz"}});
+                                          {"w_bx", "w_by", "w_bz"},
+                                          {"wx_i", "wy_i", "wz_i"},
+                                          {"w_i_x", "w_i_y", "w_i_z"}});
+  const auto v_w = vector_columns(
+      table, {{"vx_w", "vy_w", "vz_w"}, {"v_w_x", "v_w_y", "v_w_z"}, {"v_wx", "v_wy", "v_wz"}});
   std::vector<TrueVelocitySample> out;
   out.reserve(table.rows());
   for (size_t r = 0; r < table.rows(); ++r) {
@@ -145,10 +150,15 @@ std::vector<TrueVelocitySample> load_true_velocity_csv(const std::string& path) 
 void load_estimate_velocity_csv(const std::string& path, Estimate& est) {
   const io::CsvTable table = io::read_csv(path);
   const auto t = time_column(table, path, kTimeSeconds, kTimeNs);
-  if (!t) throw std::runtime_error(path + ": no time column (t, t_s or t_ns); columns: " + columns_of(table));
+  if (!t)
+    throw std::runtime_error(path +
+                             ": no time column (t, t_s or t_ns); columns: " + columns_of(table));
   const auto v = vector_columns(table, {{"vx", "vy", "vz"}, {"vx_b", "vy_b", "vz_b"}});
-  if (!v) throw std::runtime_error(path + ": no velocity columns (vx vy vz); columns: " + columns_of(table));
-  const auto raw = vector_columns(table, {{"vx_raw", "vy_raw", "vz_raw"}, {"vx_b_raw", "vy_b_raw", "vz_b_raw"}});
+  if (!v)
+    throw std::runtime_error(path +
+                             ": no velocity columns (vx vy vz); columns: " + columns_of(table));
+  const auto raw =
+      vector_columns(table, {{"vx_raw", "vy_raw", "vz_raw"}, {"vx_b_raw", "vy_b_raw", "vz_b_raw"}});
   const auto recv = time_column(table, path, {"recv_t", "recv_t_s", "wall_t", "wall_t_s"},
                                 {"recv_t_ns", "wall_t_ns"});
   est.velocity.clear();

@@ -20,8 +20,8 @@ struct EstimateSource {
 
 /// Where the ground truth comes from.
 struct GroundTruthSource {
-  std::string path;   ///< TUM file or bag with geometry_msgs/PoseStamped (mocap) / Odometry
-  std::string topic;  ///< bag topic (empty: the only pose-like topic)
+  std::string path;          ///< TUM file or bag with geometry_msgs/PoseStamped (mocap) / Odometry
+  std::string topic;         ///< bag topic (empty: the only pose-like topic)
   std::string velocity_csv;  ///< optional simulator truth CSV (columns: docs/eval.md)
 };
 

@@ -15,7 +15,8 @@ namespace {
 enum class PoseTopicKind { kOdometry, kPoseStamped, kPath, kOther };
 
 PoseTopicKind kind_of(const std::string& type) {
-  if (type == "nav_msgs/msg/Odometry" || type == "nav_msgs/Odometry") return PoseTopicKind::kOdometry;
+  if (type == "nav_msgs/msg/Odometry" || type == "nav_msgs/Odometry")
+    return PoseTopicKind::kOdometry;
   if (type == "geometry_msgs/msg/PoseStamped" || type == "geometry_msgs/PoseStamped") {
     return PoseTopicKind::kPoseStamped;
   }
@@ -54,8 +55,9 @@ const io::TopicInfo& pick_topic(const io::BagReader& reader, const std::string& 
     if (!topic.empty()) {
       if (t.name != topic) continue;
       if (k == PoseTopicKind::kOther) {
-        throw std::runtime_error(path + ": topic " + topic + " has type " + t.type +
-                                 " (need nav_msgs/Odometry, geometry_msgs/PoseStamped or nav_msgs/Path)");
+        throw std::runtime_error(
+            path + ": topic " + topic + " has type " + t.type +
+            " (need nav_msgs/Odometry, geometry_msgs/PoseStamped or nav_msgs/Path)");
       }
       return t;
     }
@@ -74,7 +76,8 @@ const io::TopicInfo& pick_topic(const io::BagReader& reader, const std::string& 
   if (count == 0) {
     throw std::runtime_error(path + ": no Odometry, PoseStamped or Path topic in the bag");
   }
-  throw std::runtime_error(path + ": several pose topics, pick one with a topic option: " + candidates);
+  throw std::runtime_error(path +
+                           ": several pose topics, pick one with a topic option: " + candidates);
 }
 
 struct BagPoses {
@@ -86,7 +89,8 @@ struct BagPoses {
   std::string topic;
 };
 
-BagPoses read_bag_poses(const std::string& path, const std::string& topic, PoseTopicKind preferred) {
+BagPoses read_bag_poses(const std::string& path, const std::string& topic,
+                        PoseTopicKind preferred) {
   const auto reader = io::open_bag(path);
   const io::TopicInfo& info = pick_topic(*reader, path, topic, preferred);
   BagPoses out;
@@ -181,7 +185,8 @@ BagPoses read_bag_poses(const std::string& path, const std::string& topic, PoseT
   }
   out.poses = std::move(poses);
   out.velocity = std::move(velocity);
-  if (out.poses.empty()) throw std::runtime_error(path + ": topic " + info.name + " holds no usable poses");
+  if (out.poses.empty())
+    throw std::runtime_error(path + ": topic " + info.name + " holds no usable poses");
   return out;
 }
 
@@ -210,6 +215,8 @@ std::vector<PoseSample> load_poses_from_bag(const std::string& path, const std::
   return read_bag_poses(path, topic, PoseTopicKind::kPoseStamped).poses;
 }
 
-bool bag_inputs_supported() { return true; }
+bool bag_inputs_supported() {
+  return true;
+}
 
 }  // namespace frlio::eval

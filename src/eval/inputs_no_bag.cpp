@@ -6,13 +6,16 @@
 namespace frlio::eval {
 
 Estimate load_estimate_from_bag(const EstimateSource& source) {
-  throw std::runtime_error(source.path + ": bag inputs are not built into this frlio (no io bag library)");
+  throw std::runtime_error(source.path +
+                           ": bag inputs are not built into this frlio (no io bag library)");
 }
 
 std::vector<PoseSample> load_poses_from_bag(const std::string& path, const std::string&) {
   throw std::runtime_error(path + ": bag inputs are not built into this frlio (no io bag library)");
 }
 
-bool bag_inputs_supported() { return false; }
+bool bag_inputs_supported() {
+  return false;
+}
 
 }  // namespace frlio::eval

@@ -32,7 +32,8 @@ IntervalStats compute_interval_stats(std::span<const int64_t> stamps_ns) {
 }
 
 Histogram make_histogram(std::span<const double> values, double lo, double hi, double bin_width) {
-  if (!(bin_width > 0) || !(hi > lo)) throw std::invalid_argument("make_histogram: bad range or width");
+  if (!(bin_width > 0) || !(hi > lo))
+    throw std::invalid_argument("make_histogram: bad range or width");
   const double bins = std::ceil((hi - lo) / bin_width);
   if (bins > 100000) throw std::invalid_argument("make_histogram: more than 100000 bins");
   Histogram h;

@@ -11,8 +11,8 @@ namespace frlio::eval {
 struct IntervalStats {
   size_t count = 0;  ///< number of intervals (stamps − 1)
   double mean_ms = 0, std_ms = 0, p50_ms = 0, p99_ms = 0, min_ms = 0, max_ms = 0;
-  double rate_hz = 0;          ///< 1000 / mean_ms
-  size_t non_increasing = 0;   ///< intervals ≤ 0 (repeated or backward stamps)
+  double rate_hz = 0;         ///< 1000 / mean_ms
+  size_t non_increasing = 0;  ///< intervals ≤ 0 (repeated or backward stamps)
   std::vector<double> intervals_ms;
 };
 

@@ -34,7 +34,11 @@ std::string to_markdown(const EvalReport& report) {
   md += "\n" + rule + "\n";
   const auto row = [&](const std::string& name, const Cell& cell) {
     md += "| " + name + " |";
-    for (const auto& r : report.estimates) md += " " + cell(r) + " |";
+    for (const auto& r : report.estimates) {
+      md += ' ';
+      md += cell(r);
+      md += " |";
+    }
     md += "\n";
   };
   const auto any = [&](const std::function<bool(const EstimateResult&)>& has) {
@@ -104,12 +108,12 @@ std::string to_markdown(const EvalReport& report) {
     row(name + " max error in window (m)",
         [k](const auto& r) { return num(r.dropouts[k].max_error_in_window_m, 3); });
     row(name + " re-convergence (s)", [k](const auto& r) {
-      return r.dropouts[k].reconverge_s ? num(*r.dropouts[k].reconverge_s, 2) : std::string("never");
+      return r.dropouts[k].reconverge_s ? num(*r.dropouts[k].reconverge_s, 2)
+                                        : std::string("never");
     });
   }
-  row("Poses / associated", [](const auto& r) {
-    return std::to_string(r.poses) + " / " + std::to_string(r.associated);
-  });
+  row("Poses / associated",
+      [](const auto& r) { return std::to_string(r.poses) + " / " + std::to_string(r.associated); });
   md += "\nAlignment: ";
   if (!report.estimates.empty()) {
     const auto& a = report.estimates.front().alignment;
@@ -119,7 +123,8 @@ std::string to_markdown(const EvalReport& report) {
                 ? " (SE(3) least squares over the first " +
                       num(static_cast<double>(a.window.end_ns - a.window.start_ns) * 1e-9, 1) +
                       " s after motion onset at t = " +
-                      num(static_cast<double>(report.onset.t_ns - report.gt_span.start_ns) * 1e-9, 2) +
+                      num(static_cast<double>(report.onset.t_ns - report.gt_span.start_ns) * 1e-9,
+                          2) +
                       " s)"
                 : " (no motion onset found)";
     }

@@ -1,4 +1,5 @@
 // Plot data files and gnuplot scripts (PNG via pngcairo + SVG), and running gnuplot.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,9 +14,12 @@
 namespace frlio::eval {
 namespace {
 
-constexpr const char* kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+constexpr const char* kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c",
+                                   "#d62728", "#9467bd", "#8c564b"};
 
-const char* color(size_t i) { return kColors[i % (sizeof(kColors) / sizeof(kColors[0]))]; }
+const char* color(size_t i) {
+  return kColors[i % (sizeof(kColors) / sizeof(kColors[0]))];
+}
 
 std::string quote_shell(const std::string& s) {
   std::string out = "'";
@@ -41,8 +45,10 @@ class DataFile {
     bool first = true;
     for (double v : values) {
       char buffer[32];
-      if (std::isfinite(v)) std::snprintf(buffer, sizeof(buffer), "%.9g", v);
-      else std::snprintf(buffer, sizeof(buffer), "NaN");
+      if (std::isfinite(v))
+        std::snprintf(buffer, sizeof(buffer), "%.9g", v);
+      else
+        std::snprintf(buffer, sizeof(buffer), "NaN");
       out_ << (first ? "" : " ") << buffer;
       first = false;
     }
@@ -85,7 +91,9 @@ constexpr const char* kStyle =
     "set encoding utf8\nset grid lc rgb '#d0d0d0' lw 0.5\nset border lc rgb '#404040'\n"
     "set key top right box opaque\nset tics nomirror\n";
 
-double rel_s(int64_t t_ns, int64_t t0_ns) { return static_cast<double>(t_ns - t0_ns) * 1e-9; }
+double rel_s(int64_t t_ns, int64_t t0_ns) {
+  return static_cast<double>(t_ns - t0_ns) * 1e-9;
+}
 
 std::string data_name(size_t i, const std::string& what) {
   return "est" + std::to_string(i) + "_" + what + ".dat";
@@ -105,7 +113,8 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
   {
     DataFile f(dir, "gt_traj.dat");
     f.comment("t_s x_m y_m z_m (ground truth)");
-    for (const auto& p : gt.poses) f.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
+    for (const auto& p : gt.poses)
+      f.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
     f.close();
     DataFile v(dir, "gt_vel.dat");
     v.comment("t_s vx vy vz (body frame, mocap Savitzky-Golay derivative, m/s)");
@@ -125,30 +134,38 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
   double interval_hi_ms = 1.0;
   for (const auto& r : ests) {
     if (r.header_intervals.count == 0) continue;
-    interval_hi_ms = std::max(interval_hi_ms, std::min(r.header_intervals.max_ms,
-                                                       4.0 * r.header_intervals.p99_ms));
+    interval_hi_ms = std::max(interval_hi_ms,
+                              std::min(r.header_intervals.max_ms, 4.0 * r.header_intervals.p99_ms));
   }
   interval_hi_ms *= 1.1;
-  const double bin_ms = std::max(0.05, interval_hi_ms / 300.0);
+  // Per-estimate bin width from the robust spread (p99 − p50)/5, so a 5 ms stream with 0.7 ms
+  // jitter and a 100 ms stream are both resolved on one plot; ≥ 0.05 ms and ≤ range/100.
+  const auto bin_width_ms = [&](const IntervalStats& s) {
+    return std::clamp((s.p99_ms - s.p50_ms) / 5.0, 0.05, std::max(0.05, interval_hi_ms / 100.0));
+  };
   for (size_t i = 0; i < ests.size(); ++i) {
     const auto& r = ests[i];
     DataFile traj(dir, data_name(i, "traj"));
     traj.comment("t_s x_m y_m z_m (aligned estimate: " + r.label + ")");
-    for (const auto& p : r.aligned) traj.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
+    for (const auto& p : r.aligned)
+      traj.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
     traj.close();
     DataFile ate(dir, data_name(i, "ate"));
     ate.comment("t_s ate_cm rot_deg");
     for (size_t k = 0; k < r.ate.t_ns.size(); ++k) {
-      ate.row({rel_s(r.ate.t_ns[k], t0), r.ate.translation_error_m[k] * 100, r.ate.rotation_error_deg[k]});
+      ate.row({rel_s(r.ate.t_ns[k], t0), r.ate.translation_error_m[k] * 100,
+               r.ate.rotation_error_deg[k]});
     }
     ate.close();
     DataFile hist(dir, data_name(i, "intervals"));
-    hist.comment("bin_center_ms count (non-empty bins; last bin holds everything above)");
+    hist.comment("bin_center_ms count bin_width_ms (non-empty bins; the last holds all above)");
     if (r.header_intervals.count > 0) {
-      const Histogram h = make_histogram(r.header_intervals.intervals_ms, 0.0, interval_hi_ms, bin_ms);
+      const Histogram h = make_histogram(r.header_intervals.intervals_ms, 0.0, interval_hi_ms,
+                                         bin_width_ms(r.header_intervals));
       for (size_t b = 0; b < h.counts.size(); ++b) {
         if (h.counts[b] > 0) {
-          hist.row({h.first_edge + (b + 0.5) * h.bin_width, static_cast<double>(h.counts[b])});
+          hist.row({h.first_edge + (b + 0.5) * h.bin_width, static_cast<double>(h.counts[b]),
+                    h.bin_width});
         }
       }
     }
@@ -167,9 +184,10 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
   // Fig. 3: interval histogram, log y.
   {
     Figure f{"intervals", 1200, 700, kStyle};
-    f.body += "set title 'Inter-message interval distribution'\nset xlabel 'Δt (ms)'\n"
-              "set ylabel 'count'\nset logscale y\nset yrange [0.8:*]\nset style fill solid 0.6 "
-              "noborder\nset boxwidth " + std::to_string(bin_ms) + " absolute\nplot ";
+    f.body +=
+        "set title 'Inter-message interval distribution'\nset xlabel 'Δt (ms)'\n"
+        "set ylabel 'count'\nset logscale y\nset yrange [0.8:*]\nset style fill solid 0.6 "
+        "noborder\nplot ";
     bool first = true;
     for (size_t i = 0; i < ests.size(); ++i) {
       if (ests[i].header_intervals.count == 0) continue;
@@ -178,7 +196,7 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
                     ests[i].label.c_str(), ests[i].header_intervals.mean_ms,
                     ests[i].header_intervals.std_ms, ests[i].header_intervals.p99_ms);
       f.body += std::string(first ? "" : ", \\\n     ") + "'" + data_name(i, "intervals") +
-                "' using 1:2 with boxes lc rgb '" + color(i) + "' title " + quote_gp(title);
+                "' using 1:2:3 with boxes lc rgb '" + color(i) + "' title " + quote_gp(title);
       first = false;
     }
     if (!first) figures.push_back(f);
@@ -187,10 +205,12 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
   {
     Figure f{"trajectory", 1400, 650, kStyle};
     f.body += "set multiplot layout 1,2 title 'Trajectory (aligned to ground truth)'\n";
-    const auto panel = [&](const char* title, int col_a, int col_b, const char* xl, const char* yl) {
-      f.body += std::string("set title '") + title + "'\nset xlabel '" + xl + "'\nset ylabel '" + yl +
-                "'\nset size ratio -1\nplot 'gt_traj.dat' using " + std::to_string(col_a) + ":" +
-                std::to_string(col_b) + " with lines lc rgb 'black' lw 2 title 'ground truth'";
+    const auto panel = [&](const char* title, int col_a, int col_b, const char* xl,
+                           const char* yl) {
+      f.body += std::string("set title '") + title + "'\nset xlabel '" + xl + "'\nset ylabel '" +
+                yl + "'\nset size ratio -1\nplot 'gt_traj.dat' using " + std::to_string(col_a) +
+                ":" + std::to_string(col_b) +
+                " with lines lc rgb 'black' lw 2 title 'ground truth'";
       for (size_t i = 0; i < ests.size(); ++i) {
         f.body += ", \\\n     '" + data_name(i, "traj") + "' using " + std::to_string(col_a) + ":" +
                   std::to_string(col_b) + " with lines lc rgb '" + color(i) + "' lw 1.2 title " +
@@ -206,10 +226,12 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
   // ATE over time.
   {
     Figure f{"ate_over_time", 1200, 600, kStyle};
-    f.body += "set title 'Absolute trajectory error'\nset xlabel 't (s)'\nset ylabel 'ATE (cm)'\nplot ";
+    f.body +=
+        "set title 'Absolute trajectory error'\nset xlabel 't (s)'\nset ylabel 'ATE (cm)'\nplot ";
     for (size_t i = 0; i < ests.size(); ++i) {
       f.body += std::string(i == 0 ? "" : ", \\\n     ") + "'" + data_name(i, "ate") +
-                "' using 1:2 with lines lc rgb '" + color(i) + "' lw 1.2 title " + quote_gp(ests[i].label);
+                "' using 1:2 with lines lc rgb '" + color(i) + "' lw 1.2 title " +
+                quote_gp(ests[i].label);
     }
     if (!ests.empty()) figures.push_back(f);
   }
@@ -224,7 +246,8 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
       f.body += std::string("set ylabel '") + axes[a] + " (m/s)'\nplot ";
       for (size_t i = 0; i < ests.size(); ++i) {
         if (!ests[i].velocity_vs_mocap) continue;
-        f.body += "'" + data_name(i, "vel") + "' using 1:" + std::to_string(a + 2) +
+        f.body += '\'';
+        f.body += data_name(i, "vel") + "' using 1:" + std::to_string(a + 2) +
                   " with lines lc rgb '" + color(i) + "' lw 1 title " + quote_gp(ests[i].label) +
                   ", \\\n     ";
       }
@@ -247,7 +270,8 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
     DataFile g(dir, gt_name);
     g.comment("t_s x y z (ground truth around dropout " + std::to_string(k + 1) + ")");
     for (const auto& p : gt.poses) {
-      if (p.t_ns >= from && p.t_ns <= to) g.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
+      if (p.t_ns >= from && p.t_ns <= to)
+        g.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
     }
     g.close();
     Figure f{"dropout" + std::to_string(k + 1), 1400, 1000, kStyle};
@@ -260,15 +284,18 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
               std::to_string(k + 1) + " (gray)'\nset xlabel 't (s)'\n" + rect;
     const char* names[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
-      f.body += std::string("set ylabel '") + names[a] + " (m)'\nplot '" + gt_name + "' using 1:" +
-                std::to_string(a + 2) + " with lines lc rgb 'black' lw 2 title 'ground truth'";
+      f.body += std::string("set ylabel '") + names[a] + " (m)'\nplot '" + gt_name +
+                "' using 1:" + std::to_string(a + 2) +
+                " with lines lc rgb 'black' lw 2 title 'ground truth'";
       for (size_t i = 0; i < ests.size(); ++i) {
-        const std::string name = "dropout" + std::to_string(k) + "_est" + std::to_string(i) + ".dat";
+        const std::string name =
+            "dropout" + std::to_string(k) + "_est" + std::to_string(i) + ".dat";
         if (a == 0) {
           DataFile e(dir, name);
           e.comment("t_s x y z (aligned estimate " + ests[i].label + ")");
           for (const auto& p : ests[i].aligned) {
-            if (p.t_ns >= from && p.t_ns <= to) e.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
+            if (p.t_ns >= from && p.t_ns <= to)
+              e.row({rel_s(p.t_ns, t0), p.p_w_b.x(), p.p_w_b.y(), p.p_w_b.z()});
           }
           e.close();
         }
@@ -307,7 +334,8 @@ PlotOutputs write_plots(const EvalReport& report, const GroundTruth& gt, const s
                             quote_shell(f.name + ".gp") + " > " + quote_shell(f.name + ".log") +
                             " 2>&1";
     if (std::system(cmd.c_str()) != 0) {
-      out.warnings.push_back("gnuplot failed on " + f.name + ".gp (see " + dir + "/" + f.name + ".log)");
+      out.warnings.push_back("gnuplot failed on " + f.name + ".gp (see " + dir + "/" + f.name +
+                             ".log)");
       continue;
     }
     std::filesystem::remove(dir + "/" + f.name + ".log");

@@ -11,8 +11,10 @@
 namespace frlio::eval {
 
 void SavitzkyGolayOptions::validate() const {
-  if (window < 3 || window % 2 == 0) throw std::invalid_argument("savgol.window must be odd and >= 3");
-  if (order < 1 || order >= window) throw std::invalid_argument("savgol.order must be in [1, window)");
+  if (window < 3 || window % 2 == 0)
+    throw std::invalid_argument("savgol.window must be odd and >= 3");
+  if (order < 1 || order >= window)
+    throw std::invalid_argument("savgol.order must be in [1, window)");
   if (max_gap_ns <= 0) throw std::invalid_argument("savgol.max_gap_ns must be > 0");
 }
 
@@ -36,7 +38,8 @@ std::vector<Eigen::Vector3d> savgol_derivative(std::span<const int64_t> t_ns,
   const size_t half = w / 2;
   // big_gap_before[k]: number of spacings > max_gap among the first k spacings (prefix count).
   std::vector<size_t> gaps(n, 0);
-  for (size_t k = 1; k < n; ++k) gaps[k] = gaps[k - 1] + (t_ns[k] - t_ns[k - 1] > options.max_gap_ns);
+  for (size_t k = 1; k < n; ++k)
+    gaps[k] = gaps[k - 1] + (t_ns[k] - t_ns[k - 1] > options.max_gap_ns);
   const size_t m = order + 1;
   Eigen::MatrixXd AtA(m, m);
   Eigen::MatrixXd AtX(m, 3);

@@ -75,7 +75,8 @@ RpeResult compute_rpe(std::span<const PoseSample> est, std::span<const PoseSampl
   for (size_t i = 0; i < n;) {
     const int64_t target = est[i].t_ns + delta_ns;
     j = std::max(j, i + 1);
-    while (j + 1 < n && std::llabs(est[j + 1].t_ns - target) <= std::llabs(est[j].t_ns - target)) ++j;
+    while (j + 1 < n && std::llabs(est[j + 1].t_ns - target) <= std::llabs(est[j].t_ns - target))
+      ++j;
     if (j >= n) break;
     const bool accepted = std::llabs(est[j].t_ns - target) <= tol_ns;
     if (accepted) {

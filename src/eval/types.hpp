@@ -35,18 +35,18 @@ struct TrueVelocitySample {
 /// One estimator output to evaluate.
 struct Estimate {
   std::string label;
-  std::vector<PoseSample> poses;               ///< increasing t_ns
-  std::vector<VelocitySample> velocity;        ///< published (filtered) body velocity; may be empty
-  std::vector<VelocitySample> velocity_raw;    ///< unfiltered body velocity; may be empty
-  std::vector<int64_t> header_stamps_ns;       ///< message stamps in arrival order (empty: poses)
-  std::vector<int64_t> receive_stamps_ns;      ///< receive / wall times in arrival order; may be empty
-  std::vector<std::string> warnings;           ///< problems met while loading (kept in the report)
+  std::vector<PoseSample> poses;             ///< increasing t_ns
+  std::vector<VelocitySample> velocity;      ///< published (filtered) body velocity; may be empty
+  std::vector<VelocitySample> velocity_raw;  ///< unfiltered body velocity; may be empty
+  std::vector<int64_t> header_stamps_ns;     ///< message stamps in arrival order (empty: poses)
+  std::vector<int64_t> receive_stamps_ns;  ///< receive / wall times in arrival order; may be empty
+  std::vector<std::string> warnings;       ///< problems met while loading (kept in the report)
 };
 
 /// The reference: mocap or simulator poses, and (optionally) exact simulator velocity.
 struct GroundTruth {
-  std::vector<PoseSample> poses;               ///< increasing t_ns
-  std::vector<TrueVelocitySample> velocity;    ///< may be empty
+  std::vector<PoseSample> poses;             ///< increasing t_ns
+  std::vector<TrueVelocitySample> velocity;  ///< may be empty
 };
 
 /// Summary statistics of a set of non-negative errors (units as documented where used).

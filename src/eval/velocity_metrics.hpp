@@ -17,8 +17,8 @@ std::vector<VelocitySample> mocap_body_velocity(std::span<const PoseSample> gt,
 
 /// Per-axis comparison of estimated body velocity with a reference, both in the body frame.
 struct VelocityResult {
-  std::string reference;  ///< "mocap-savgol" | "simulator"
-  size_t count = 0;       ///< samples compared
+  std::string reference;                                     ///< "mocap-savgol" | "simulator"
+  size_t count = 0;                                          ///< samples compared
   Eigen::Vector3d rmse_mps = Eigen::Vector3d::Zero();        ///< sqrt(mean((v_est − v_ref)²))
   Eigen::Vector3d mean_error_mps = Eigen::Vector3d::Zero();  ///< mean(v_est − v_ref)
   Eigen::Vector3d est_peak_to_peak_mps = Eigen::Vector3d::Zero();  ///< max − min of v_est

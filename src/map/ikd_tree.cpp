@@ -33,6 +33,10 @@ Op compose(Op older, Op newer) {
 constexpr std::uint8_t kFlagDeleted = 1u;
 constexpr std::uint8_t kFlagDsDeleted = 2u;  // implies kFlagDeleted
 constexpr int kPendingShift = 2;
+constexpr std::uint8_t kPendingMask = 3u << kPendingShift;
+// Transient, only inside one writer call (see Impl::finish / Impl::execute_rebuilds):
+constexpr std::uint8_t kFlagRebuild = 16u;       // re-lay this subtree
+constexpr std::uint8_t kFlagRebuildBelow = 32u;  // some descendant is marked kFlagRebuild
 
 struct Node {
   std::array<float, 3> p;   // the point
@@ -44,13 +48,16 @@ struct Node {
   std::uint32_t invalid = 0;     // deleted nodes in the subtree (downsample-deleted included)
   std::uint32_t ds_invalid = 0;  // downsample-deleted nodes in the subtree
   std::uint8_t axis = 0;
-  std::uint8_t flags = 0;  // kFlagDeleted | kFlagDsDeleted | pending op << kPendingShift
+  std::uint8_t flags = 0;  // deleted bits | pending op << kPendingShift | rebuild marks
 
   bool deleted() const { return (flags & kFlagDeleted) != 0; }
   bool ds_deleted() const { return (flags & kFlagDsDeleted) != 0; }
-  Op pending() const { return static_cast<Op>(flags >> kPendingShift); }
+  Op pending() const { return static_cast<Op>((flags & kPendingMask) >> kPendingShift); }
+  bool marked_rebuild() const { return (flags & kFlagRebuild) != 0; }
+  bool marked_any() const { return (flags & (kFlagRebuild | kFlagRebuildBelow)) != 0; }
   void set_pending(Op op) {
-    flags = static_cast<std::uint8_t>((flags & 3u) | (static_cast<unsigned>(op) << kPendingShift));
+    flags = static_cast<std::uint8_t>((flags & ~kPendingMask) |
+                                      (static_cast<unsigned>(op) << kPendingShift));
   }
 };
 static_assert(sizeof(Node) <= 64, "keep nodes memory-lean");
@@ -273,11 +280,11 @@ struct IkdTree::Impl {
   std::size_t rebuilt_points = 0;
   std::vector<P3> scratch;  // writer-only buffer for rebuilds and voxel searches
 
-  /// What a writer visit hands back to the parent: the (possibly new) subtree root, and
-  /// whether that subtree violates the criteria and was left for an ancestor to rebuild.
+  /// What a writer visit hands back to the parent: the subtree root, and whether it or a
+  /// descendant is marked for rebuild (kFlagRebuild / kFlagRebuildBelow).
   struct Visit {
     std::uint32_t root;
-    bool wants_rebuild;
+    bool marked;
   };
 
   // ---------------------------------------------------------------- node pool
@@ -330,7 +337,10 @@ struct IkdTree::Impl {
     nodes[idx].set_pending(kNone);
   }
 
-  /// Recomputes counters and AABB from the children (which carry no stale state here).
+  /// Recomputes counters and AABB from the children (which carry no stale state here). A child
+  /// marked kFlagRebuild counts as already rebuilt: its valid points only (a rebuild keeps
+  /// exactly those; marked subtrees keep size - invalid equal to their true valid count); its
+  /// old AABB stays a valid, if loose, bound.
   void pull_up(std::uint32_t idx) {
     Node& n = nodes[idx];
     n.size = 1;
@@ -341,9 +351,13 @@ struct IkdTree::Impl {
     for (const std::uint32_t c : {n.left, n.right}) {
       if (c == kNil) continue;
       const Node& ch = nodes[c];
-      n.size += ch.size;
-      n.invalid += ch.invalid;
-      n.ds_invalid += ch.ds_invalid;
+      if (ch.marked_rebuild()) {
+        n.size += ch.size - ch.invalid;
+      } else {
+        n.size += ch.size;
+        n.invalid += ch.invalid;
+        n.ds_invalid += ch.ds_invalid;
+      }
       for (int a = 0; a < 3; ++a) {
         n.lo[a] = std::min(n.lo[a], ch.lo[a]);
         n.hi[a] = std::max(n.hi[a], ch.hi[a]);
@@ -352,12 +366,17 @@ struct IkdTree::Impl {
   }
 
   // ---------------------------------------------------------------- rebuild
+  /// A left child marked for rebuild counts with its valid points only (as in pull_up).
   bool violates(std::uint32_t idx) const {
     const Node& n = nodes[idx];
     if (n.size <= params.min_rebuild_size) return false;
     const double size = n.size;
     if (static_cast<double>(n.invalid) > params.delete_criterion * size) return true;
-    const double left = n.left == kNil ? 0.0 : nodes[n.left].size;
+    double left = 0.0;
+    if (n.left != kNil) {
+      const Node& l = nodes[n.left];
+      left = l.marked_rebuild() ? l.size - l.invalid : l.size;
+    }
     const double share = left / (size - 1.0);
     return share > params.balance_criterion || share < 1.0 - params.balance_criterion;
   }
@@ -415,19 +434,39 @@ struct IkdTree::Impl {
     return r;
   }
 
-  /// Ends a writer visit of idx after its children were visited: refresh, then either hand the
-  /// rebuild to the parent (this subtree violates) or rebuild the violating children here.
-  Visit finish(std::uint32_t idx, bool left_wants, bool right_wants) {
+  /// Ends a writer visit of idx after its children were visited: refresh the counters as if
+  /// every marked subtree below were already rebuilt, and mark this node if it then violates.
+  /// Nothing is rebuilt during the visit; execute_rebuilds() then re-lays only the highest
+  /// marked nodes (a marked node's marked descendants go with it).
+  Visit finish(std::uint32_t idx, bool any_child_marked) {
     pull_up(idx);
-    if (violates(idx)) return {idx, true};
-    if (!left_wants && !right_wants) return {idx, false};
-    if (left_wants) nodes[idx].left = rebuild(nodes[idx].left);
-    if (right_wants) nodes[idx].right = rebuild(nodes[idx].right);
-    pull_up(idx);
-    return {idx, violates(idx)};
+    return mark(idx, any_child_marked);
   }
 
-  void finish_root(Visit v) { root = v.wants_rebuild ? rebuild(v.root) : v.root; }
+  Visit mark(std::uint32_t idx, bool any_child_marked) {
+    if (violates(idx)) {
+      nodes[idx].flags |= kFlagRebuild;
+      return {idx, true};
+    }
+    if (any_child_marked) nodes[idx].flags |= kFlagRebuildBelow;
+    return {idx, any_child_marked};
+  }
+
+  /// Second phase of a writer call: walks the marked paths, rebuilds the highest marked
+  /// subtrees, clears the marks and refreshes the AABBs on the way back.
+  std::uint32_t execute_rebuilds(std::uint32_t idx) {
+    Node& n = nodes[idx];
+    if (n.marked_rebuild()) return rebuild(idx);
+    n.flags &= static_cast<std::uint8_t>(~kFlagRebuildBelow);
+    const std::uint32_t l = n.left;
+    const std::uint32_t r = n.right;
+    if (l != kNil && nodes[l].marked_any()) nodes[idx].left = execute_rebuilds(l);
+    if (r != kNil && nodes[r].marked_any()) nodes[idx].right = execute_rebuilds(r);
+    pull_up(idx);  // counts were already right; the AABB tightens
+    return idx;
+  }
+
+  void finish_root(Visit v) { root = v.marked ? execute_rebuilds(v.root) : v.root; }
 
   // ---------------------------------------------------------------- writers
   Visit insert(std::uint32_t idx, const P3& p, std::uint8_t axis_if_new) {
@@ -436,11 +475,10 @@ struct IkdTree::Impl {
     const std::uint8_t axis = nodes[idx].axis;
     const bool go_left = p[axis] < nodes[idx].p[axis];
     const std::uint8_t next_axis = static_cast<std::uint8_t>((axis + 1) % 3);
-    const std::size_t rebuilds_before = rebuilds;
     const Visit c = insert(go_left ? nodes[idx].left : nodes[idx].right, p, next_axis);
     (go_left ? nodes[idx].left : nodes[idx].right) = c.root;  // re-index: alloc may reallocate
-    if (!c.wants_rebuild && rebuilds == rebuilds_before) {
-      // Nothing below was re-laid: the subtree gained exactly one valid point, so update in
+    if (!c.marked) {
+      // Nothing below is marked: the subtree gained exactly one valid point, so update in
       // place instead of re-reading both children (saves a cache miss per level).
       Node& n = nodes[idx];
       ++n.size;
@@ -448,9 +486,9 @@ struct IkdTree::Impl {
         n.lo[a] = std::min(n.lo[a], p[a]);
         n.hi[a] = std::max(n.hi[a], p[a]);
       }
-      return {idx, violates(idx)};
+      return mark(idx, false);
     }
-    return finish(idx, go_left && c.wants_rebuild, !go_left && c.wants_rebuild);
+    return finish(idx, true);
   }
 
   void insert_point(const P3& p) { finish_root(insert(root, p, 0)); }
@@ -467,7 +505,7 @@ struct IkdTree::Impl {
     if (region.covers(n)) {
       changed += (op == kRestore) ? n.invalid - n.ds_invalid : n.size - n.invalid;
       apply(idx, op);
-      return {idx, violates(idx)};
+      return mark(idx, false);
     }
     push_down(idx);
     if (region.contains(nodes[idx].p)) {
@@ -486,7 +524,7 @@ struct IkdTree::Impl {
     nodes[idx].left = l.root;
     const Visit r = region_op(nodes[idx].right, region, op, changed);
     nodes[idx].right = r.root;
-    return finish(idx, l.wants_rebuild, r.wants_rebuild);
+    return finish(idx, l.marked || r.marked);
   }
 
   template <typename Region>

@@ -30,15 +30,16 @@ io::codec::DecodeResult decode(bool ros1, std::span<const uint8_t> bytes, Msg& o
 
 io::codec::PointTimePolicy point_time_policy(const core::PreprocessParams& preprocess) {
   io::codec::PointTimePolicy p;
-  if (preprocess.lidar_type == core::LidarType::kVelodyne || preprocess.lidar_type == core::LidarType::kOuster) {
+  if (preprocess.lidar_type == core::LidarType::kVelodyne ||
+      preprocess.lidar_type == core::LidarType::kOuster) {
     p.mode = io::codec::PointTimePolicy::Mode::kRelativeUnit;
     p.unit = static_cast<io::codec::TimeUnit>(static_cast<int>(preprocess.timestamp_unit));
   }
   return p;
 }
 
-BagSource::BagSource(const std::string& path, const std::string& lidar_topic, const std::string& imu_topic,
-                     io::codec::PointTimePolicy time_policy)
+BagSource::BagSource(const std::string& path, const std::string& lidar_topic,
+                     const std::string& imu_topic, io::codec::PointTimePolicy time_policy)
     : reader_(io::open_bag(path)),
       lidar_topic_(lidar_topic),
       imu_topic_(imu_topic),
@@ -53,26 +54,31 @@ BagSource::BagSource(const std::string& path, const std::string& lidar_topic, co
   }
   if (present.empty()) present = "none";
   if (lidar == nullptr) {
-    throw std::runtime_error(path + ": LiDAR topic '" + lidar_topic + "' (common.lid_topic) not in the bag; topics: " + present);
+    throw std::runtime_error(path + ": LiDAR topic '" + lidar_topic +
+                             "' (common.lid_topic) not in the bag; topics: " + present);
   }
   if (imu == nullptr) {
-    throw std::runtime_error(path + ": IMU topic '" + imu_topic + "' (common.imu_topic) not in the bag; topics: " + present);
+    throw std::runtime_error(path + ": IMU topic '" + imu_topic +
+                             "' (common.imu_topic) not in the bag; topics: " + present);
   }
   if (lidar->serialization_format != imu->serialization_format) {
     throw std::runtime_error(path + ": LiDAR and IMU topics use different serializations");
   }
   ros1_ = lidar->serialization_format == "ros1";
   if (!ros1_ && lidar->serialization_format != "cdr") {
-    throw std::runtime_error(path + ": unsupported serialization '" + lidar->serialization_format + "'");
+    throw std::runtime_error(path + ": unsupported serialization '" + lidar->serialization_format +
+                             "'");
   }
   lidar_type_name_ = ros2_name(*lidar);
-  if (lidar_type_name_ == "livox_ros_driver2/msg/CustomMsg" || lidar_type_name_ == "livox_ros_driver/msg/CustomMsg") {
+  if (lidar_type_name_ == "livox_ros_driver2/msg/CustomMsg" ||
+      lidar_type_name_ == "livox_ros_driver/msg/CustomMsg") {
     lidar_type_ = LidarMessageType::kLivoxCustomMsg;
   } else if (lidar_type_name_ == "sensor_msgs/msg/PointCloud2") {
     lidar_type_ = LidarMessageType::kPointCloud2;
   } else {
-    throw std::runtime_error(path + ": LiDAR topic '" + lidar_topic + "' has type " + lidar->type +
-                             "; expected livox_ros_driver2/msg/CustomMsg or sensor_msgs/msg/PointCloud2");
+    throw std::runtime_error(
+        path + ": LiDAR topic '" + lidar_topic + "' has type " + lidar->type +
+        "; expected livox_ros_driver2/msg/CustomMsg or sensor_msgs/msg/PointCloud2");
   }
   if (ros2_name(*imu) != "sensor_msgs/msg/Imu") {
     throw std::runtime_error(path + ": IMU topic '" + imu_topic + "' has type " + imu->type +
@@ -141,18 +147,21 @@ bool BagSource::next(SourceMessage& out) {
 double BagSource::progress() const {
   const int64_t span = reader_->end_time_ns() - reader_->start_time_ns();
   if (span <= 0) return 1.0;
-  const double f = static_cast<double>(last_log_ns_ - reader_->start_time_ns()) / static_cast<double>(span);
+  const double f =
+      static_cast<double>(last_log_ns_ - reader_->start_time_ns()) / static_cast<double>(span);
   return std::clamp(f, 0.0, 1.0);
 }
 
-int64_t BagSource::duration_ns() const { return reader_->end_time_ns() - reader_->start_time_ns(); }
+int64_t BagSource::duration_ns() const {
+  return reader_->end_time_ns() - reader_->start_time_ns();
+}
 
 std::vector<std::string> BagSource::issues() const {
   std::vector<std::string> all = issues_;
   for (const io::BagIssue& i : reader_->issues()) {
     if (all.size() >= 2 * kMaxIssues) break;
-    all.push_back(i.file + " @ " + std::to_string(i.offset) + (i.topic.empty() ? "" : " (" + i.topic + ")") +
-                  ": " + i.problem);
+    all.push_back(i.file + " @ " + std::to_string(i.offset) +
+                  (i.topic.empty() ? "" : " (" + i.topic + ")") + ": " + i.problem);
   }
   return all;
 }

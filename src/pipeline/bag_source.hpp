@@ -29,7 +29,7 @@ struct SourceMessage {
 struct SourceStats {
   int64_t imu_messages = 0;
   int64_t lidar_messages = 0;
-  int64_t decode_failures = 0;       ///< messages that could not be decoded (skipped)
+  int64_t decode_failures = 0;        ///< messages that could not be decoded (skipped)
   int64_t inconsistent_messages = 0;  ///< decoded with a consistency problem, still used
   int64_t dropped_points = 0;         ///< non-finite coordinates or times in conversions
 };

@@ -16,7 +16,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool finite(const core::ImuSample& s) { return s.gyro_rad_s.allFinite() && s.acc_raw.allFinite(); }
+bool finite(const core::ImuSample& s) {
+  return s.gyro_rad_s.allFinite() && s.acc_raw.allFinite();
+}
 
 }  // namespace
 
@@ -47,7 +49,9 @@ void LioPipeline::forward_accumulator_events() {
   }
 }
 
-int64_t LioPipeline::imu_in_lidar_clock(int64_t t_ns) const { return t_ns - offset_ns_; }
+int64_t LioPipeline::imu_in_lidar_clock(int64_t t_ns) const {
+  return t_ns - offset_ns_;
+}
 
 void LioPipeline::add_imu(const core::ImuSample& sample_in) {
   ++stats_.imu_in;
@@ -139,6 +143,14 @@ void LioPipeline::on_assembled(std::vector<core::AssembledScan>& scans) {
         event(PipelineEvent::Kind::kTimeSyncOffset, a.scan.start_ns, diff);
       }
     }
+    // LiDAR time went back (accumulator reset): waiting scans of the old timebase can never be
+    // processed in order any more.
+    while (!pending_.empty() && pending_.back().info.end_ns >= a.scan.end_ns) {
+      ++stats_.scans_dropped_stale;
+      event(PipelineEvent::Kind::kScanDroppedStale, pending_.back().info.end_ns,
+            pending_.back().info.end_ns - a.scan.end_ns);
+      pending_.pop_back();
+    }
     PendingScan p;
     p.info.start_ns = a.scan.start_ns;
     p.info.end_ns = a.scan.end_ns;
@@ -164,13 +176,15 @@ void LioPipeline::try_process(bool at_finish) {
     const PendingScan& p = pending_.front();
     if (have_processed_ && p.info.end_ns <= last_processed_end_ns_) {
       ++stats_.scans_dropped_stale;
-      event(PipelineEvent::Kind::kScanDroppedStale, p.info.end_ns, last_processed_end_ns_ - p.info.end_ns);
+      event(PipelineEvent::Kind::kScanDroppedStale, p.info.end_ns,
+            last_processed_end_ns_ - p.info.end_ns);
       pending_.pop_front();
       continue;
     }
     if (have_imu_ && p.info.end_ns < imu_in_lidar_clock(first_imu_ns_)) {
       ++stats_.scans_before_imu;
-      event(PipelineEvent::Kind::kScanBeforeImu, p.info.end_ns, imu_in_lidar_clock(first_imu_ns_) - p.info.end_ns);
+      event(PipelineEvent::Kind::kScanBeforeImu, p.info.end_ns,
+            imu_in_lidar_clock(first_imu_ns_) - p.info.end_ns);
       pending_.pop_front();
       continue;
     }

@@ -31,17 +31,17 @@ struct PipelineParams {
 /// Something the pipeline noticed (returned through take_events(), never printed).
 struct PipelineEvent {
   enum class Kind {
-    kAccumulator,        ///< see `accumulator`
-    kImuGap,             ///< value_ns = gap between consecutive IMU samples
-    kImuOutOfOrder,      ///< IMU sample older than the newest: dropped; value_ns = how much older
-    kImuDuplicate,       ///< same stamp as the newest: dropped
-    kImuInvalid,         ///< non-finite values: dropped
-    kImuClockJump,       ///< IMU stamps jumped back by value_ns: estimator reset
-    kScanDroppedNoImu,   ///< too many scans waiting for IMU: oldest dropped
-    kScanDroppedStale,   ///< scan ends before the previous processed scan: dropped
-    kScanDroppedShort,   ///< sync.drop_short_scans
-    kScanBeforeImu,      ///< scan ended before the first IMU sample: dropped
-    kTimeSyncOffset,     ///< time_sync_en: IMU stamps shifted by value_ns from now on
+    kAccumulator,       ///< see `accumulator`
+    kImuGap,            ///< value_ns = gap between consecutive IMU samples
+    kImuOutOfOrder,     ///< IMU sample older than the newest: dropped; value_ns = how much older
+    kImuDuplicate,      ///< same stamp as the newest: dropped
+    kImuInvalid,        ///< non-finite values: dropped
+    kImuClockJump,      ///< IMU stamps jumped back by value_ns: estimator reset
+    kScanDroppedNoImu,  ///< too many scans waiting for IMU: oldest dropped
+    kScanDroppedStale,  ///< scan ends before the previous processed scan: dropped
+    kScanDroppedShort,  ///< sync.drop_short_scans
+    kScanBeforeImu,     ///< scan ended before the first IMU sample: dropped
+    kTimeSyncOffset,    ///< time_sync_en: IMU stamps shifted by value_ns from now on
   };
   Kind kind = Kind::kImuGap;
   int64_t t_ns = 0;
@@ -51,18 +51,18 @@ struct PipelineEvent {
 
 /// One processed scan, handed to the observer.
 struct ScanOutput {
-  int64_t index = 0;             ///< 0-based count of processed scans
-  int64_t start_ns = 0;          ///< scan time extent (all raw points)
+  int64_t index = 0;     ///< 0-based count of processed scans
+  int64_t start_ns = 0;  ///< scan time extent (all raw points)
   int64_t end_ns = 0;
-  int64_t window_start_ns = 0;   ///< accumulator window
+  int64_t window_start_ns = 0;  ///< accumulator window
   int64_t window_end_ns = 0;
-  uint32_t flags = 0;            ///< core::ScanFlags
+  uint32_t flags = 0;  ///< core::ScanFlags
   int packets = 0;
   int64_t missing_ns = 0;
   core::PreprocessStats preprocess;
-  double preprocess_ms = 0;      ///< wall time of the preprocessor
-  int imu_samples_fed = 0;       ///< IMU samples handed to the estimator for this scan
-  core::ScanResult result;       ///< estimator output (state at end_ns when has_state(status))
+  double preprocess_ms = 0;  ///< wall time of the preprocessor
+  int imu_samples_fed = 0;   ///< IMU samples handed to the estimator for this scan
+  core::ScanResult result;   ///< estimator output (state at end_ns when has_state(status))
 };
 
 /// Counters over the pipeline's life.
@@ -82,7 +82,7 @@ struct PipelineStats {
   int64_t scans_dropped_stale = 0;
   int64_t scans_dropped_short = 0;
   int64_t scans_before_imu = 0;
-  int64_t scans_at_finish = 0;    ///< processed by finish() without full IMU coverage
+  int64_t scans_at_finish = 0;  ///< processed by finish() without full IMU coverage
   int64_t time_sync_offset_ns = 0;
   int64_t status_counts[16] = {};  ///< by core::ScanStatus value
 };
@@ -113,7 +113,9 @@ class LioPipeline {
 
   [[nodiscard]] std::vector<PipelineEvent> take_events();
   [[nodiscard]] const PipelineStats& stats() const { return stats_; }
-  [[nodiscard]] const core::AccumulatorStats& accumulator_stats() const { return accumulator_.stats(); }
+  [[nodiscard]] const core::AccumulatorStats& accumulator_stats() const {
+    return accumulator_.stats();
+  }
   [[nodiscard]] const core::Estimator& estimator() const { return estimator_; }
   [[nodiscard]] const PipelineParams& params() const { return params_; }
   /// Scans preprocessed and waiting for IMU coverage.
@@ -143,11 +145,11 @@ class LioPipeline {
 
   std::deque<core::ImuSample> imu_queue_;  // accepted, not yet handed to the estimator
   bool have_imu_ = false;
-  int64_t newest_imu_ns_ = 0;      // IMU clock (after time-sync shift)
-  int64_t first_imu_ns_ = 0;       // since the last reset
+  int64_t newest_imu_ns_ = 0;  // IMU clock (after time-sync shift)
+  int64_t first_imu_ns_ = 0;   // since the last reset
   bool time_sync_done_ = false;
   int64_t time_sync_offset_ns_ = 0;
-  int64_t offset_ns_ = 0;          // common.time_offset_lidar_to_imu in ns
+  int64_t offset_ns_ = 0;  // common.time_offset_lidar_to_imu in ns
 
   std::deque<PendingScan> pending_;
   bool have_processed_ = false;

@@ -23,11 +23,11 @@ namespace frlio::pipeline {
 namespace {
 
 constexpr core::ScanStatus kAllStatuses[] = {
-    core::ScanStatus::kInitialising,      core::ScanStatus::kInitialised,
+    core::ScanStatus::kInitialising,       core::ScanStatus::kInitialised,
     core::ScanStatus::kRejectedInitMotion, core::ScanStatus::kRejectedInitAccel,
-    core::ScanStatus::kMapInitialised,    core::ScanStatus::kOk,
-    core::ScanStatus::kDegraded,          core::ScanStatus::kNoEffectivePoints,
-    core::ScanStatus::kTooFewPoints,      core::ScanStatus::kImuGap,
+    core::ScanStatus::kMapInitialised,     core::ScanStatus::kOk,
+    core::ScanStatus::kDegraded,           core::ScanStatus::kNoEffectivePoints,
+    core::ScanStatus::kTooFewPoints,       core::ScanStatus::kImuGap,
     core::ScanStatus::kStaleScan};
 
 bool is_failure(core::ScanStatus s) {
@@ -47,10 +47,13 @@ TimingSummary summarise(const std::vector<double>& v) {
 }
 
 const std::vector<std::string> kCsvColumns = {
-    "t_s",          "status",        "flags",        "packets",         "raw_points",
-    "preprocessed", "downsampled",   "effective",    "iterations",      "converged",
-    "min_eig_position", "min_eig_rotation", "preprocess_ms", "propagate_ms", "deskew_ms",
-    "update_ms",    "map_ms",        "total_ms",     "map_points",      "imu_samples"};
+    "t_s",           "status",           "flags",
+    "packets",       "raw_points",       "preprocessed",
+    "downsampled",   "effective",        "iterations",
+    "converged",     "min_eig_position", "min_eig_rotation",
+    "preprocess_ms", "propagate_ms",     "deskew_ms",
+    "update_ms",     "map_ms",           "total_ms",
+    "map_points",    "imu_samples"};
 
 }  // namespace
 
@@ -198,29 +201,40 @@ std::string format_summary(const ReplaySummary& s) {
   timing("deskew", s.deskew_ms);
   timing("search+upd", s.update_ms);
   timing("map update", s.map_ms);
-  line("  data %.2f s in %.2f s wall: real-time factor %.2fx\n", s.data_s, s.wall_s, s.realtime_factor);
+  line("  data %.2f s in %.2f s wall: real-time factor %.2fx\n", s.data_s, s.wall_s,
+       s.realtime_factor);
   const PipelineStats& p = s.pipeline;
-  line("  imu: %lld in, %lld out-of-order, %lld duplicate, %lld invalid, %lld gaps (max %.1f ms), %lld clock jumps\n",
-       static_cast<long long>(p.imu_in), static_cast<long long>(p.imu_out_of_order),
-       static_cast<long long>(p.imu_duplicates), static_cast<long long>(p.imu_invalid),
-       static_cast<long long>(p.imu_gaps), static_cast<double>(p.imu_gap_max_ns) * 1e-6,
-       static_cast<long long>(p.imu_clock_jumps));
+  line(
+      "  imu: %lld in, %lld out-of-order, %lld duplicate, %lld invalid, %lld gaps (max %.1f ms), "
+      "%lld clock jumps\n",
+      static_cast<long long>(p.imu_in), static_cast<long long>(p.imu_out_of_order),
+      static_cast<long long>(p.imu_duplicates), static_cast<long long>(p.imu_invalid),
+      static_cast<long long>(p.imu_gaps), static_cast<double>(p.imu_gap_max_ns) * 1e-6,
+      static_cast<long long>(p.imu_clock_jumps));
   const core::AccumulatorStats& a = s.accumulator;
-  line("  lidar: %lld packets, %lld scans (%lld short, %lld with gaps, %lld pass-through), %lld gaps, "
-       "%lld duplicate, %lld out-of-order, %lld clock jumps\n",
-       static_cast<long long>(a.packets_in), static_cast<long long>(a.scans_out),
-       static_cast<long long>(a.short_scans), static_cast<long long>(a.gap_scans),
-       static_cast<long long>(a.passthrough_scans), static_cast<long long>(a.gaps),
-       static_cast<long long>(a.duplicate_packets), static_cast<long long>(a.out_of_order_packets),
-       static_cast<long long>(a.clock_jumps_forward + a.clock_jumps_backward));
-  line("  sync: %lld dropped waiting for IMU, %lld stale, %lld before IMU, %lld short dropped, %lld at end\n",
-       static_cast<long long>(p.scans_dropped_no_imu), static_cast<long long>(p.scans_dropped_stale),
-       static_cast<long long>(p.scans_before_imu), static_cast<long long>(p.scans_dropped_short),
-       static_cast<long long>(p.scans_at_finish));
-  line("  bag: %lld IMU + %lld LiDAR messages, %lld undecodable, %lld inconsistent, %lld points dropped\n",
-       static_cast<long long>(s.source.imu_messages), static_cast<long long>(s.source.lidar_messages),
-       static_cast<long long>(s.source.decode_failures), static_cast<long long>(s.source.inconsistent_messages),
-       static_cast<long long>(s.source.dropped_points));
+  line(
+      "  lidar: %lld packets, %lld scans (%lld short, %lld with gaps, %lld pass-through), %lld "
+      "gaps, "
+      "%lld duplicate, %lld out-of-order, %lld clock jumps\n",
+      static_cast<long long>(a.packets_in), static_cast<long long>(a.scans_out),
+      static_cast<long long>(a.short_scans), static_cast<long long>(a.gap_scans),
+      static_cast<long long>(a.passthrough_scans), static_cast<long long>(a.gaps),
+      static_cast<long long>(a.duplicate_packets), static_cast<long long>(a.out_of_order_packets),
+      static_cast<long long>(a.clock_jumps_forward + a.clock_jumps_backward));
+  line(
+      "  sync: %lld dropped waiting for IMU, %lld stale, %lld before IMU, %lld short dropped, %lld "
+      "at end\n",
+      static_cast<long long>(p.scans_dropped_no_imu), static_cast<long long>(p.scans_dropped_stale),
+      static_cast<long long>(p.scans_before_imu), static_cast<long long>(p.scans_dropped_short),
+      static_cast<long long>(p.scans_at_finish));
+  line(
+      "  bag: %lld IMU + %lld LiDAR messages, %lld undecodable, %lld inconsistent, %lld points "
+      "dropped\n",
+      static_cast<long long>(s.source.imu_messages),
+      static_cast<long long>(s.source.lidar_messages),
+      static_cast<long long>(s.source.decode_failures),
+      static_cast<long long>(s.source.inconsistent_messages),
+      static_cast<long long>(s.source.dropped_points));
   if (s.map_points > 0) line("  map: %lld points\n", static_cast<long long>(s.map_points));
   return out;
 }

@@ -26,14 +26,14 @@ struct TimingSummary {
 };
 
 struct ReplaySummary {
-  int64_t scans = 0;           ///< processed by the estimator
-  int64_t updated = 0;         ///< kOk or kDegraded
+  int64_t scans = 0;    ///< processed by the estimator
+  int64_t updated = 0;  ///< kOk or kDegraded
   int64_t degraded = 0;
-  int64_t failures = 0;        ///< kNoEffectivePoints, kTooFewPoints, kImuGap, kStaleScan
+  int64_t failures = 0;  ///< kNoEffectivePoints, kTooFewPoints, kImuGap, kStaleScan
   int64_t poses_written = 0;
   int64_t map_points = 0;
   std::vector<std::pair<std::string, int64_t>> status_counts;  ///< non-zero, by name
-  TimingSummary total_ms;      ///< preprocess + estimator, per scan
+  TimingSummary total_ms;                                      ///< preprocess + estimator, per scan
   TimingSummary preprocess_ms, deskew_ms, update_ms, map_ms;
   double wall_s = 0;           ///< whole replay incl. reading and writing
   double data_s = 0;           ///< bag duration

@@ -1,3 +1,6 @@
-# frlio_runtime: owned by the runtime module (placeholder until it lands)
-add_library(frlio_runtime INTERFACE)
-target_include_directories(frlio_runtime INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# frlio_runtime: the threads (IMU path, mapping path, path throttle), the deterministic runtime with
+# modelled latency, and the run report. Wires frlio_pipeline and frlio_flight.
+frlio_add_library(frlio_runtime
+  SOURCES flight_runtime.cpp deterministic_runtime.cpp latency_histogram.cpp run_report.cpp
+          scan_outputs.cpp bag_player.cpp
+  PUBLIC_DEPS frlio_flight frlio_pipeline Threads::Threads)

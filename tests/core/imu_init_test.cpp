@@ -33,8 +33,8 @@ std::vector<ImuSample> static_window(const Eigen::Matrix3d& R_w_i, double unit_s
 
 TEST(ImuInit, LevelsTiltedImuWithZeroYaw) {
   // Roll 0.3, pitch −0.2, yaw 0 (ZYX).
-  const Eigen::Matrix3d R_true = so3::exp(Eigen::Vector3d(0, -0.2, 0)) *
-                                 so3::exp(Eigen::Vector3d(0.3, 0, 0));
+  const Eigen::Matrix3d R_true =
+      so3::exp(Eigen::Vector3d(0, -0.2, 0)) * so3::exp(Eigen::Vector3d(0.3, 0, 0));
   const auto w = static_window(R_true, 1.0, 240, 1, 0.0, 0.0);
   const InitResult r = static_init(w, InitParams{}, ExtrinsicParams{});
   ASSERT_EQ(r.outcome, InitOutcome::kOk);
@@ -54,8 +54,10 @@ TEST(ImuInit, UpsideDownAndXUpMountsLevel) {
     const InitResult r = static_init(static_window(R, 1.0, 240, 2, 0, 0), InitParams{}, {});
     ASSERT_EQ(r.outcome, InitOutcome::kOk);
     // Level: the body's measured up direction maps to world +z.
-    EXPECT_LT((r.state.R_w_i * (R.transpose() * Eigen::Vector3d::UnitZ()) -
-               Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+    EXPECT_LT(
+        (r.state.R_w_i * (R.transpose() * Eigen::Vector3d::UnitZ()) - Eigen::Vector3d::UnitZ())
+            .norm(),
+        1e-9);
   }
 }
 
@@ -107,9 +109,9 @@ TEST(ImuInit, NotEnoughDataAndImplausibleAccel) {
   EXPECT_EQ(static_init(w, InitParams{}, {}).outcome, InitOutcome::kBadAccel);
   InitParams declared;
   declared.acc_unit = AccelerationUnit::kG;  // m/s² data declared as g: 9.8 g at rest
-  EXPECT_EQ(static_init(static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 10), declared, {})
-                .outcome,
-            InitOutcome::kBadAccel);
+  EXPECT_EQ(
+      static_init(static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 10), declared, {}).outcome,
+      InitOutcome::kBadAccel);
 }
 
 }  // namespace

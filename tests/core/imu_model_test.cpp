@@ -1,4 +1,5 @@
-// IMU model: Jacobians vs finite differences, analytic motions, unit normalisation, noise convention.
+// IMU model: Jacobians vs finite differences, analytic motions, unit normalisation, noise
+// convention.
 #include <cmath>
 #include <random>
 
@@ -73,9 +74,9 @@ TEST(ImuModel, NoiseJacobianMatchesFiniteDifferences) {
   constexpr double h = 1e-6;
   for (int k = 0; k < 12; ++k) {
     const Eigen::Matrix<double, 12, 1> e = Eigen::Matrix<double, 12, 1>::Unit(k) * h;
-    Fn.col(k) = (boxminus(integrate_noisy(x, u, dt, e), y0) -
-                 boxminus(integrate_noisy(x, u, dt, -e), y0)) /
-                (2 * h);
+    Fn.col(k) =
+        (boxminus(integrate_noisy(x, u, dt, e), y0) - boxminus(integrate_noisy(x, u, dt, -e), y0)) /
+        (2 * h);
   }
   EXPECT_LT((J.F_w - Fn).cwiseAbs().maxCoeff(), 1e-9) << J.F_w - Fn;
 }
@@ -128,7 +129,7 @@ TEST(ImuModel, PropagateStateUsesMidpointAndStateTime) {
   x.t_ns = 1000 + 1'000'000;  // state already 1 ms into the interval
   const NavState y = propagate_state(x, a, b, n);
   EXPECT_EQ(y.t_ns, b.t_ns);
-  EXPECT_NEAR(y.v_w.x(), 1.0 * 0.004, 1e-15);  // midpoint 1 m/s² over 4 ms
+  EXPECT_NEAR(y.v_w.x(), 1.0 * 0.004, 1e-15);         // midpoint 1 m/s² over 4 ms
   EXPECT_EQ(propagate_state(y, a, b, n).v_w, y.v_w);  // b not after the state: unchanged
 }
 

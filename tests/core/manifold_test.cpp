@@ -2,9 +2,9 @@
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "core/nav_state.hpp"
 #include "core/s2.hpp"
@@ -65,17 +65,20 @@ TEST(So3, RightAndLeftJacobiansMatchFiniteDifferences) {
                        so3::log(so3::exp(th - e) * so3::exp(th).transpose())) /
                       (2 * h);
       // Log(Exp(θ) Exp(δ)) = θ + Jr⁻¹ δ
-      Jri_num.col(k) = (so3::log(so3::exp(th) * so3::exp(e)) -
-                        so3::log(so3::exp(th) * so3::exp(-e))) /
-                       (2 * h);
+      Jri_num.col(k) =
+          (so3::log(so3::exp(th) * so3::exp(e)) - so3::log(so3::exp(th) * so3::exp(-e))) / (2 * h);
     }
     EXPECT_LT((so3::right_jacobian(th) - Jr_num).norm(), 1e-8) << scale;
     EXPECT_LT((so3::left_jacobian(th) - Jl_num).norm(), 1e-8) << scale;
     EXPECT_LT((so3::right_jacobian_inverse(th) - Jri_num).norm(), 1e-8) << scale;
-    EXPECT_LT((so3::right_jacobian(th) * so3::right_jacobian_inverse(th) -
-               Eigen::Matrix3d::Identity()).norm(), 1e-12);
-    EXPECT_LT((so3::left_jacobian(th) * so3::left_jacobian_inverse(th) -
-               Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_LT(
+        (so3::right_jacobian(th) * so3::right_jacobian_inverse(th) - Eigen::Matrix3d::Identity())
+            .norm(),
+        1e-12);
+    EXPECT_LT(
+        (so3::left_jacobian(th) * so3::left_jacobian_inverse(th) - Eigen::Matrix3d::Identity())
+            .norm(),
+        1e-12);
   }
 }
 
@@ -83,8 +86,8 @@ TEST(S2, BasisIsOrthonormalTangentAndRightHanded) {
   std::mt19937 rng(11);
   for (int i = 0; i < 200; ++i) {
     Eigen::Vector3d g = random_vec(rng, 1.0);
-    if (i == 0) g = -Eigen::Vector3d::UnitX();           // FAST-LIO's singular point
-    if (i == 1) g = Eigen::Vector3d(-1, 1e-9, 0);         // next to it
+    if (i == 0) g = -Eigen::Vector3d::UnitX();                  // FAST-LIO's singular point
+    if (i == 1) g = Eigen::Vector3d(-1, 1e-9, 0);               // next to it
     if (i == 2) g = Eigen::Vector3d(-0.5, std::sqrt(0.75), 0);  // on the branch switch
     g = g.normalized() * 9.8;
     const Eigen::Matrix<double, 3, 2> B = s2::tangent_basis(g);
@@ -99,7 +102,8 @@ TEST(S2, BoxplusBoxminusInverseAtRegularAndSingularPoints) {
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   for (const Eigen::Vector3d& g0 :
        {Eigen::Vector3d(0, 0, -9.81), Eigen::Vector3d(-9.81, 0, 0), Eigen::Vector3d(-9.81, 1e-7, 0),
-        Eigen::Vector3d(9.81, 0, 0), Eigen::Vector3d(Eigen::Vector3d(1, -2, 3).normalized() * 9.81)}) {
+        Eigen::Vector3d(9.81, 0, 0),
+        Eigen::Vector3d(Eigen::Vector3d(1, -2, 3).normalized() * 9.81)}) {
     for (int i = 0; i < 50; ++i) {
       const Eigen::Vector2d d(u(rng), u(rng));
       const Eigen::Vector3d g1 = s2::boxplus(g0, d);

@@ -64,10 +64,13 @@ TrajectoryFn wobble_trajectory(double static_s, double amp) {
     const double tm = std::max(0.0, t - static_s);
     Pose pose;
     pose.p_w_i = Eigen::Vector3d(0.2, -0.3, 1.2) +
-                 w * amp * Eigen::Vector3d(0.8 * std::sin(0.9 * tm), 0.6 * std::sin(1.3 * tm + 0.5) - 0.6 * std::sin(0.5),
-                                           0.25 * std::sin(1.7 * tm));
+                 w * amp *
+                     Eigen::Vector3d(0.8 * std::sin(0.9 * tm),
+                                     0.6 * std::sin(1.3 * tm + 0.5) - 0.6 * std::sin(0.5),
+                                     0.25 * std::sin(1.7 * tm));
     const double roll = 0.05 + w * amp * 0.15 * std::sin(2.1 * tm);
-    const double pitch = -0.04 + w * amp * 0.12 * std::sin(1.6 * tm + 0.3) - w * amp * 0.12 * std::sin(0.3);
+    const double pitch =
+        -0.04 + w * amp * 0.12 * std::sin(1.6 * tm + 0.3) - w * amp * 0.12 * std::sin(0.3);
     const double yaw = w * amp * 0.8 * std::sin(0.7 * tm);
     pose.R_w_i = so3::exp(Eigen::Vector3d(0, 0, yaw)) * so3::exp(Eigen::Vector3d(0, pitch, 0)) *
                  so3::exp(Eigen::Vector3d(roll, 0, 0));
@@ -117,7 +120,8 @@ LidarScan make_scan(const TrajectoryFn& traj, double t_start_s, const SyntheticC
     const double az = 2.0 * M_PI * std::fmod(0.5 + k * 0.7548776662466927, 1.0);
     const double frac = std::fmod(0.5 + k * 0.5698402909980532, 1.0);
     const double el = el_lo + (el_hi - el_lo) * frac;
-    const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
     const Eigen::Vector3d d_w = R_w_l * d_l;
     double range = cast_room(t_w_l, d_w);
     if (range <= 0.3) continue;

@@ -48,7 +48,8 @@ TEST(Alignment, FlagsCollinearAndTooFewPoints) {
 }
 
 TEST(MotionOnset, CraftedSpeedProfile) {
-  // 100 Hz: still until 1.0 s, a 0.2 s blip at 0.2 m/s (too short), still, then 0.15 m/s from 2.0 s.
+  // 100 Hz: still until 1.0 s, a 0.2 s blip at 0.2 m/s (too short), still, then 0.15 m/s from 2.0
+  // s.
   std::vector<int64_t> t;
   std::vector<double> speed;
   for (int k = 0; k <= 400; ++k) {

@@ -13,7 +13,8 @@ using testing::pose;
 using testing::yaw;
 
 TEST(Interpolation, LinearPositionAndSlerpRotation) {
-  const std::vector<PoseSample> gt = {pose(0.0, {0, 0, 0}, yaw(0)), pose(1.0, {4, -8, 2}, yaw(M_PI / 2))};
+  const std::vector<PoseSample> gt = {pose(0.0, {0, 0, 0}, yaw(0)),
+                                      pose(1.0, {4, -8, 2}, yaw(M_PI / 2))};
   const auto mid = interpolate_pose(gt, ns(0.25), ns(2.0));
   ASSERT_TRUE(mid);
   EXPECT_NEAR((mid->p_w_b - Eigen::Vector3d(1, -2, 0.5)).norm(), 0, 1e-12);

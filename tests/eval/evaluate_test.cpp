@@ -35,7 +35,8 @@ struct Scenario {
 // Estimate = T_est_gt · gt (an arbitrary world frame) until 9 s, then drifting 3 cm/s in x.
 Scenario make_scenario() {
   Scenario sc;
-  sc.R_est_gt = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  sc.R_est_gt =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
   sc.t_est_gt = Eigen::Vector3d(-2, 5, 0.5);
   // Same 200 Hz stamps as the estimate, so association is exact and so is the alignment.
   for (int k = 0; k <= 4000; ++k) sc.gt.poses.push_back(flight(k * 0.005));
@@ -116,7 +117,8 @@ TEST(Evaluate, WritesJsonMarkdownAndPlotScripts) {
   DropoutOptions dropout;
   dropout.window = {ns(10.0), ns(11.5)};
   config.dropouts.push_back(dropout);
-  const std::string dir = (std::filesystem::temp_directory_path() / "frlio_eval_outputs_test").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "frlio_eval_outputs_test").string();
   std::filesystem::remove_all(dir);
   OutputOptions out;
   out.dir = dir;

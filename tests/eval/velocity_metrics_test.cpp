@@ -13,12 +13,17 @@ using testing::pose;
 using testing::yaw;
 
 // Cubic position, constant yaw rate: the SG derivative is exact, so v_b = R(t)ᵀ ṗ(t) exactly.
-Eigen::Vector3d position(double t) { return {0.5 * t * t - 0.1 * t * t * t, 2.0 * t, 0.3 * t * t}; }
-Eigen::Vector3d rate(double t) { return {t - 0.3 * t * t, 2.0, 0.6 * t}; }
+Eigen::Vector3d position(double t) {
+  return {0.5 * t * t - 0.1 * t * t * t, 2.0 * t, 0.3 * t * t};
+}
+Eigen::Vector3d rate(double t) {
+  return {t - 0.3 * t * t, 2.0, 0.6 * t};
+}
 
 std::vector<PoseSample> mocap() {
   std::vector<PoseSample> gt;
-  for (int k = 0; k <= 400; ++k) gt.push_back(pose(k * 0.01, position(k * 0.01), yaw(0.5 * k * 0.01)));
+  for (int k = 0; k <= 400; ++k)
+    gt.push_back(pose(k * 0.01, position(k * 0.01), yaw(0.5 * k * 0.01)));
   return gt;
 }
 

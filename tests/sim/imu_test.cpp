@@ -213,7 +213,7 @@ TEST(SimImu, SaturationJitterAndOrder) {
   ImuModel jit(j, tr, kStart, 9);
   int64_t prev = -1;
   double max_dev = 0;
-  for (int k = 0; k < 1000; ++k) {
+  for (int64_t k = 0; k < 1000; ++k) {
     const int64_t t = jit.sample(k).t_ns;
     EXPECT_GT(t, prev);
     prev = t;

@@ -1,4 +1,5 @@
-// Preprocessor stages, in order: invalid → line/tag (Livox) → duplicate → decimation → blind → voxel.
+// Preprocessor stages, in order: invalid → line/tag (Livox) → duplicate → decimation → blind →
+// voxel.
 #include "core/input/preprocessor.hpp"
 
 #include <algorithm>
@@ -15,7 +16,8 @@ Preprocessor::Preprocessor(const PreprocessParams& params) : params_(params) {
   require(params.scan_line >= 1, "scan_line must be >= 1");
   require(params.blind_m >= 0.0 && std::isfinite(params.blind_m), "blind_m must be >= 0");
   require(params.point_filter_num >= 1, "point_filter_num must be >= 1");
-  require(params.voxel_size_m >= 0.0 && std::isfinite(params.voxel_size_m), "voxel_size_m must be >= 0");
+  require(params.voxel_size_m >= 0.0 && std::isfinite(params.voxel_size_m),
+          "voxel_size_m must be >= 0");
   require(params.max_abs_coord_m > 0.0, "max_abs_coord_m must be > 0");
 }
 

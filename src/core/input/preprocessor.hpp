@@ -18,12 +18,12 @@ enum class TimestampUnit { kSecond = 0, kMillisecond = 1, kMicrosecond = 2, kNan
 /// Parameters of Preprocessor (YAML section `preprocess`).
 struct PreprocessParams {
   LidarType lidar_type = LidarType::kLivox;
-  int scan_line = 4;             ///< Livox: keep line < scan_line (Mid-360 4, Avia 6)
-  double blind_m = 0.5;          ///< drop range <= blind
+  int scan_line = 4;     ///< Livox: keep line < scan_line (Mid-360 4, Avia 6)
+  double blind_m = 0.5;  ///< drop range <= blind
   TimestampUnit timestamp_unit = TimestampUnit::kNanosecond;  ///< used when decoding PointCloud2
-  double scan_rate_hz = 10.0;    ///< nominal scan rate (Velodyne time synthesis, sanity checks)
-  int point_filter_num = 2;      ///< keep every n-th point that passed the line/tag filter
-  double voxel_size_m = 0.0;     ///< > 0: voxel downsample here (0: leave it to the estimator)
+  double scan_rate_hz = 10.0;  ///< nominal scan rate (Velodyne time synthesis, sanity checks)
+  int point_filter_num = 2;    ///< keep every n-th point that passed the line/tag filter
+  double voxel_size_m = 0.0;   ///< > 0: voxel downsample here (0: leave it to the estimator)
   VoxelMode voxel_mode = VoxelMode::kNearestToCentre;
   double max_abs_coord_m = 1.0e4;  ///< |x|, |y| or |z| beyond this: corrupt point
 };
@@ -31,12 +31,12 @@ struct PreprocessParams {
 /// Points removed by each stage, in stage order, and what is left.
 struct PreprocessStats {
   int64_t input = 0;
-  int64_t invalid = 0;      ///< NaN/Inf or absurd coordinates
-  int64_t line_tag = 0;     ///< Livox line >= scan_line or tag return bits not 00/01
-  int64_t duplicate = 0;    ///< same x, y, z as the previous input point
-  int64_t decimated = 0;    ///< removed by point_filter_num
-  int64_t blind = 0;        ///< range <= blind
-  int64_t voxel = 0;        ///< merged by the voxel grid
+  int64_t invalid = 0;    ///< NaN/Inf or absurd coordinates
+  int64_t line_tag = 0;   ///< Livox line >= scan_line or tag return bits not 00/01
+  int64_t duplicate = 0;  ///< same x, y, z as the previous input point
+  int64_t decimated = 0;  ///< removed by point_filter_num
+  int64_t blind = 0;      ///< range <= blind
+  int64_t voxel = 0;      ///< merged by the voxel grid
   int64_t output = 0;
 };
 
@@ -58,6 +58,8 @@ class Preprocessor {
 };
 
 /// Livox tag test: bits 5-4 (return index) must be 00 or 01.
-constexpr bool livox_tag_ok(uint8_t tag) { return (tag & 0x30) == 0x00 || (tag & 0x30) == 0x10; }
+constexpr bool livox_tag_ok(uint8_t tag) {
+  return (tag & 0x30) == 0x00 || (tag & 0x30) == 0x10;
+}
 
 }  // namespace frlio::core

@@ -20,7 +20,9 @@ int64_t floor_div(int64_t a, int64_t b) {
   return q;
 }
 
-bool by_time(const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; }
+bool by_time(const LidarPoint& a, const LidarPoint& b) {
+  return a.t_ns < b.t_ns;
+}
 
 // FNV-1a over the coordinates of the first and last points: two packets with the same time
 // extent but different content (a timebase shifted by whole packets) are not duplicates.
@@ -79,6 +81,15 @@ void ScanAccumulator::remember(const PacketKey& key) {
   if (recent_.size() > kRecentPackets) recent_.pop_front();
 }
 
+void ScanAccumulator::drop_behind() {
+  for (const Pending& p : behind_) {
+    ++stats_.out_of_order_packets;
+    event(AccumulatorEvent::Kind::kOutOfOrderPacket, p.key.first_ns,
+          last_.last_ns - p.key.first_ns);
+  }
+  behind_.clear();
+}
+
 void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledScan>& out) {
   ++stats_.packets_in;
   // Keep only points whose time is plausible for this packet: a corrupt offset must not stretch
@@ -126,11 +137,7 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
     // Small backward step: a straggler, unless several consecutive packets agree on a new,
     // earlier timebase.
     if (!behind_.empty() && key.first_ns < behind_.back().key.last_ns) {
-      for (const Pending& p : behind_) {
-        ++stats_.out_of_order_packets;
-        event(AccumulatorEvent::Kind::kOutOfOrderPacket, p.key.first_ns, last_.last_ns - p.key.first_ns);
-      }
-      behind_.clear();
+      drop_behind();
     }
     behind_.push_back({std::move(packet), key});
     if (static_cast<int>(behind_.size()) >= params_.backward_confirm_packets) {
@@ -145,11 +152,7 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
     return;
   }
 
-  for (const Pending& p : behind_) {
-    ++stats_.out_of_order_packets;
-    event(AccumulatorEvent::Kind::kOutOfOrderPacket, p.key.first_ns, last_.last_ns - p.key.first_ns);
-  }
-  behind_.clear();
+  drop_behind();
 
   if (have_last_ && key.first_ns - last_.last_ns > params_.clock_jump_forward_ns) {
     ++stats_.clock_jumps_forward;
@@ -162,10 +165,9 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
 void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
                                 std::vector<AssembledScan>& out) {
   remember(key);
-  const bool pass_through =
-      params_.mode == AccumulationMode::kPassThrough ||
-      (params_.mode == AccumulationMode::kAuto &&
-       key.last_ns - key.first_ns >= params_.whole_scan_min_span_ns);
+  const bool pass_through = params_.mode == AccumulationMode::kPassThrough ||
+                            (params_.mode == AccumulationMode::kAuto &&
+                             key.last_ns - key.first_ns >= params_.whole_scan_min_span_ns);
 
   // Gap = hole between the previous packet's last point and this packet's first point.
   int64_t hole_start_ns = 0;
@@ -213,8 +215,8 @@ void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
   }
   // A packet starting just before the boundary of a window that already closed early (it ended
   // within close_tolerance) joins the next window instead of reopening the closed one.
-  const int64_t index = std::max(floor_div(key.first_ns - origin_ns_, params_.window_ns),
-                                 last_closed_index_ + 1);
+  const int64_t index =
+      std::max(floor_div(key.first_ns - origin_ns_, params_.window_ns), last_closed_index_ + 1);
   if (window_open_ && index != window_index_) {
     if (hole_ns > 0) {  // the hole began inside the window being closed
       const int64_t w_end = origin_ns_ + (window_index_ + 1) * params_.window_ns;
@@ -269,7 +271,8 @@ void ScanAccumulator::close_window(std::vector<AssembledScan>& out) {
   if (s.scan.points.empty()) return;  // every packet of the window overflowed
   auto& pts = s.scan.points;
   // Packets are sorted and non-overlapping by construction; sort anyway if a driver interleaves.
-  if (!std::is_sorted(pts.begin(), pts.end(), by_time)) std::stable_sort(pts.begin(), pts.end(), by_time);
+  if (!std::is_sorted(pts.begin(), pts.end(), by_time))
+    std::stable_sort(pts.begin(), pts.end(), by_time);
   s.scan.start_ns = pts.front().t_ns;
   s.scan.end_ns = pts.back().t_ns;
   const double covered = static_cast<double>(s.scan.end_ns - s.scan.start_ns);
@@ -292,11 +295,7 @@ void ScanAccumulator::reset(std::vector<AssembledScan>& out) {
 }
 
 void ScanAccumulator::flush(std::vector<AssembledScan>& out) {
-  for (const Pending& p : behind_) {
-    ++stats_.out_of_order_packets;
-    event(AccumulatorEvent::Kind::kOutOfOrderPacket, p.key.first_ns, last_.last_ns - p.key.first_ns);
-  }
-  behind_.clear();
+  drop_behind();
   close_window(out);
 }
 

@@ -13,7 +13,7 @@ namespace frlio::core {
 
 /// How packets become scans (accumulator.mode).
 enum class AccumulationMode {
-  kAuto,         ///< per packet: a packet spanning >= whole_scan_min_span_ns passes through, else windowed
+  kAuto,  ///< per packet: a packet spanning >= whole_scan_min_span_ns passes through, else windowed
   kWindow,       ///< always group packets into time windows
   kPassThrough,  ///< every message is one scan (10 Hz CustomMsg, PointCloud2)
 };
@@ -69,15 +69,15 @@ struct AssembledScan {
 /// Something the accumulator noticed (returned, never printed).
 struct AccumulatorEvent {
   enum class Kind {
-    kGap,                 ///< missing data between two packets; value_ns = hole length
-    kClockJumpForward,    ///< reset; value_ns = forward step
-    kClockJumpBackward,   ///< reset; value_ns = backward step (positive)
-    kOutOfOrderPacket,    ///< dropped; value_ns = how far behind the stream
-    kDuplicatePacket,     ///< dropped
-    kEmptyPacket,         ///< ignored
-    kBadPointTimes,       ///< points dropped; value_ns = number of points
-    kScanOverflow,        ///< packet dropped: scan full
-    kEmptyWindows,        ///< windows without any packet were skipped; value_ns = count
+    kGap,                ///< missing data between two packets; value_ns = hole length
+    kClockJumpForward,   ///< reset; value_ns = forward step
+    kClockJumpBackward,  ///< reset; value_ns = backward step (positive)
+    kOutOfOrderPacket,   ///< dropped; value_ns = how far behind the stream
+    kDuplicatePacket,    ///< dropped
+    kEmptyPacket,        ///< ignored
+    kBadPointTimes,      ///< points dropped; value_ns = number of points
+    kScanOverflow,       ///< packet dropped: scan full
+    kEmptyWindows,       ///< windows without any packet were skipped; value_ns = count
   };
   Kind kind = Kind::kGap;
   int64_t t_ns = 0;  ///< stream time where it happened
@@ -137,6 +137,7 @@ class ScanAccumulator {
 
   void add_valid(LidarPacket&& packet, const PacketKey& key, std::vector<AssembledScan>& out);
   void close_window(std::vector<AssembledScan>& out);
+  void drop_behind();  // the held-back packets were stragglers: count them as out of order
   void reset(std::vector<AssembledScan>& out);
   bool is_recent_duplicate(const PacketKey& key) const;
   void remember(const PacketKey& key);

@@ -26,10 +26,10 @@ struct VoxelKeyHash {
 };
 
 struct Cell {
-  size_t best = 0;        // kNearestToCentre: input index of the representative
+  size_t best = 0;  // kNearestToCentre: input index of the representative
   double best_d2 = 0.0;
   double sx = 0, sy = 0, sz = 0, si = 0;  // kCentroid sums
-  double st = 0;          // time sum relative to the first point's time (keeps precision)
+  double st = 0;  // time sum relative to the first point's time (keeps precision)
   size_t first = 0;
   int64_t n = 0;
 };

@@ -24,34 +24,27 @@ DecodeResult decode_cdr(std::span<const uint8_t> bytes, T& out) {
   return result;
 }
 
-namespace {
-DecodeResult inconsistent(std::string field, std::string problem) {
-  DecodeResult r;
-  r.error = DecodeError::kInconsistent;
-  r.field = std::move(field);
-  r.problem = std::move(problem);
-  return r;
-}
-}  // namespace
-
 template <CodecMessage T>
 DecodeResult check_consistency(const T& m) {
   if constexpr (std::is_same_v<T, msg::CustomMsg>) {
     if (m.point_num != m.points.size()) {
-      return inconsistent("point_num", "point_num " + std::to_string(m.point_num) + " but " +
-                                           std::to_string(m.points.size()) + " points");
+      return DecodeResult::inconsistent("point_num", "point_num " + std::to_string(m.point_num) +
+                                                         " but " + std::to_string(m.points.size()) +
+                                                         " points");
     }
   } else if constexpr (std::is_same_v<T, msg::PointCloud2>) {
     const uint64_t min_row = uint64_t{m.width} * m.point_step;
     if (m.row_step < min_row) {
-      return inconsistent("row_step", "row_step " + std::to_string(m.row_step) + " < width " +
-                                          std::to_string(m.width) + " * point_step " +
-                                          std::to_string(m.point_step));
+      return DecodeResult::inconsistent("row_step", "row_step " + std::to_string(m.row_step) +
+                                                        " < width " + std::to_string(m.width) +
+                                                        " * point_step " +
+                                                        std::to_string(m.point_step));
     }
     const uint64_t expected = uint64_t{m.row_step} * m.height;
     if (m.data.size() != expected) {
-      return inconsistent("data", "data has " + std::to_string(m.data.size()) +
-                                      " bytes, row_step * height = " + std::to_string(expected));
+      return DecodeResult::inconsistent(
+          "data", "data has " + std::to_string(m.data.size()) +
+                      " bytes, row_step * height = " + std::to_string(expected));
     }
   }
   return DecodeResult{};

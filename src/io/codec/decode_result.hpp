@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace frlio::io::codec {
 
@@ -31,6 +32,11 @@ struct DecodeResult {
       0;                ///< byte offset in the input buffer (incl. the CDR header) of the problem
   std::string field;    ///< dotted field path, e.g. "header.frame_id" or "points"
   std::string problem;  ///< human-readable detail
+
+  /// A kInconsistent result (offset 0: the problem is between fields, not at a byte).
+  static DecodeResult inconsistent(std::string field, std::string problem) {
+    return DecodeResult{DecodeError::kInconsistent, 0, std::move(field), std::move(problem)};
+  }
 
   [[nodiscard]] bool ok() const { return error == DecodeError::kNone; }
   explicit operator bool() const { return ok(); }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "io/codec/cdr.hpp"
 #include "io/codec/wire_stream.hpp"
 
 namespace frlio::io::codec {
@@ -14,14 +15,6 @@ namespace frlio::io::codec {
 namespace {
 
 using msg::PointField;
-
-DecodeResult inconsistent(std::string field, std::string problem) {
-  DecodeResult r;
-  r.error = DecodeError::kInconsistent;
-  r.field = std::move(field);
-  r.problem = std::move(problem);
-  return r;
-}
 
 template <class T>
 T load(const uint8_t* p, bool swap) {
@@ -55,25 +48,16 @@ std::size_t datatype_size(uint8_t datatype) {
 }
 
 PointCloud2View::PointCloud2View(const msg::PointCloud2& cloud) : cloud_(cloud) {
-  const uint64_t min_row = uint64_t{cloud.width} * cloud.point_step;
-  if (cloud.row_step < min_row) {
-    status_ = inconsistent("row_step", "row_step " + std::to_string(cloud.row_step) +
-                                           " < width * point_step = " + std::to_string(min_row));
-    return;
-  }
-  const uint64_t need = uint64_t{cloud.row_step} * cloud.height;
-  if (cloud.data.size() != need) {
-    status_ = inconsistent("data", std::to_string(cloud.data.size()) +
-                                       " data bytes, row_step * height = " + std::to_string(need));
-    return;
-  }
+  status_ = check_consistency(cloud);  // row_step and data size, as the decoders check
+  if (!ok()) return;
   num_points_ = static_cast<std::size_t>(uint64_t{cloud.width} * cloud.height);
   const char* names[] = {"x", "y", "z"};
   FieldRef* refs[] = {&x_, &y_, &z_};
   for (int k = 0; k < 3; ++k) {
     auto f = find(names[k]);
     if (!f) {
-      status_ = inconsistent("fields", std::string("no usable field '") + names[k] + "'");
+      status_ =
+          DecodeResult::inconsistent("fields", std::string("no usable field '") + names[k] + "'");
       num_points_ = 0;
       return;
     }

@@ -51,6 +51,8 @@ enum class TimeUnit : uint8_t {
 ///    (absolute: Livox float64 ns if the first finite value > 1e14, else Hesai float64 s).
 ///  - kRelativeUnit (FAST-LIO timestamp_unit override): field `field_name` (or the auto-detected
 ///    one) holds time relative to header.stamp in `unit`.
+///  - kAuto with `field_name` set: that field, with the meaning of the same-named candidate
+///    above (an unknown name is read as relative seconds).
 ///  - kIgnore: no per-point time.
 struct PointTimePolicy {
   enum class Mode : uint8_t { kAuto, kRelativeUnit, kIgnore };

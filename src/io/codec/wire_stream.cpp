@@ -38,8 +38,8 @@ bool WireReader::fail(DecodeError error, std::string_view field, std::string pro
 bool WireReader::align(std::size_t n, std::string_view field) {
   if (!ok()) return false;
   if (!layout_.aligned || n <= 1) return true;
-  const std::size_t rel = pos_ - layout_.origin;
-  const std::size_t pad = (n - rel % n) % n;
+  // n is a power of two (2, 4, 8).
+  const std::size_t pad = (n - ((pos_ - layout_.origin) & (n - 1))) & (n - 1);
   if (pad > remaining()) return fail(DecodeError::kTruncated, field, "padding runs past the end");
   pos_ += pad;
   return true;

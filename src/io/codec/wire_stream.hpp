@@ -111,8 +111,9 @@ class WireReader {
   template <class T>
   requires std::is_arithmetic_v<T>
   bool read(T& v, std::string_view field = {}) {
-    if (!align(sizeof(T), field) || !need_elements(1, sizeof(T), DecodeError::kTruncated, field)) {
-      return false;
+    if (!align(sizeof(T), field)) return false;
+    if (sizeof(T) > remaining()) {  // hot path: no division for single values
+      return need_elements(1, sizeof(T), DecodeError::kTruncated, field);
     }
     T tmp;
     std::memcpy(&tmp, bytes_.data() + pos_, sizeof(T));

@@ -39,8 +39,8 @@ constexpr std::pair<const char*, core::AccumulationMode> kAccumulationModes[] = 
     {"auto", core::AccumulationMode::kAuto},
     {"window", core::AccumulationMode::kWindow},
     {"passthrough", core::AccumulationMode::kPassThrough}};
-constexpr std::pair<const char*, PublishMode> kPublishModes[] = {{"imu_rate", PublishMode::kImuRate},
-                                                                 {"scan_rate", PublishMode::kScanRate}};
+constexpr std::pair<const char*, PublishMode> kPublishModes[] = {
+    {"imu_rate", PublishMode::kImuRate}, {"scan_rate", PublishMode::kScanRate}};
 constexpr std::pair<const char*, PropagationMode> kPropagationModes[] = {
     {"single_step", PropagationMode::kSingleStep}, {"integrated", PropagationMode::kIntegrated}};
 
@@ -71,7 +71,7 @@ class SectionReader {
   YAML::Node take(const std::string& key) {
     known_.insert(key);
     if (!node_.IsDefined() || !node_.IsMap()) return YAML::Node();  // absent section: no keys
-    const YAML::Node& map = node_;  // const lookup never inserts
+    const YAML::Node& map = node_;                                  // const lookup never inserts
     return map[key];
   }
 
@@ -81,7 +81,8 @@ class SectionReader {
     if (!n.IsDefined() || n.IsNull()) return;
     if (!n.IsScalar()) return error(key, n, "expected a scalar");
     T v{};
-    if (!YAML::convert<T>::decode(n, v)) return error(key, n, "cannot read '" + n.Scalar() + "' as " + kind<T>());
+    if (!YAML::convert<T>::decode(n, v))
+      return error(key, n, "cannot read '" + n.Scalar() + "' as " + kind<T>());
     if constexpr (std::is_same_v<T, double>) {
       if (!std::isfinite(v)) return error(key, n, "must be finite, got '" + n.Scalar() + "'");
     }
@@ -119,7 +120,8 @@ class SectionReader {
     }
     std::string list;
     for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + std::string(name);
-    error(key, n, "unknown value '" + s + "' (expected " + list + (allow_int ? " or a number" : "") + ")");
+    error(key, n,
+          "unknown value '" + s + "' (expected " + list + (allow_int ? " or a number" : "") + ")");
   }
 
   void get_vector(const std::string& key, double* out, size_t count) {
@@ -189,7 +191,8 @@ void read_root_keys(SectionReader& root, FrlioConfig& c) {
   root.get("cube_side_length", c.estimator.cube_side_length_m);
   bool feature_extract = false;
   root.get("feature_extract_enable", feature_extract);
-  if (feature_extract) root.note("feature_extract_enable", "LOAM feature extraction is not implemented; ignored");
+  if (feature_extract)
+    root.note("feature_extract_enable", "LOAM feature extraction is not implemented; ignored");
   bool unused = false;
   root.get("runtime_pos_log_enable", unused);
   std::string map_path;
@@ -209,7 +212,8 @@ void read_preprocess(SectionReader r, FrlioConfig& c) {
   r.get_enum("lidar_type", p.lidar_type, EnumNames<core::LidarType>(kLidarTypes), true);
   r.get("scan_line", p.scan_line);
   r.get("blind", p.blind_m);
-  r.get_enum("timestamp_unit", p.timestamp_unit, EnumNames<core::TimestampUnit>(kTimestampUnits), true);
+  r.get_enum("timestamp_unit", p.timestamp_unit, EnumNames<core::TimestampUnit>(kTimestampUnits),
+             true);
   r.get("scan_rate", p.scan_rate_hz);
   r.get("point_filter_num", p.point_filter_num);
   r.get("voxel_size", p.voxel_size_m);
@@ -217,7 +221,8 @@ void read_preprocess(SectionReader r, FrlioConfig& c) {
   r.get("max_abs_coord", p.max_abs_coord_m);
   bool feature_extract = false;
   r.get("feature_extract_enable", feature_extract);
-  if (feature_extract) r.note("feature_extract_enable", "LOAM feature extraction is not implemented; ignored");
+  if (feature_extract)
+    r.note("feature_extract_enable", "LOAM feature extraction is not implemented; ignored");
   r.finish();
 }
 
@@ -342,7 +347,8 @@ void read_pcd_save(SectionReader r, FrlioConfig& c) {
 YAML::Node unwrap_ros2(const YAML::Node& root) {
   if (!root.IsMap() || root.size() != 1) return root;
   const YAML::Node inner = root.begin()->second;
-  if (inner.IsMap() && inner["ros__parameters"] && inner.size() == 1) return inner["ros__parameters"];
+  if (inner.IsMap() && inner["ros__parameters"] && inner.size() == 1)
+    return inner["ros__parameters"];
   return root;
 }
 
@@ -355,16 +361,31 @@ std::string number(double v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a float in YAML
   return s;
 }
-std::string ms(int64_t ns) { return number(static_cast<double>(ns) / kNsPerMs); }
+std::string ms(int64_t ns) {
+  return number(static_cast<double>(ns) / kNsPerMs);
+}
 std::string quoted(const std::string& s) {
+  // YAML double-quoted scalar: escape quotes, backslashes and control characters.
   std::string out = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7F) {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += ch;
+    }
   }
   return out + "\"";
 }
-std::string boolean(bool b) { return b ? "true" : "false"; }
+std::string boolean(bool b) {
+  return b ? "true" : "false";
+}
 
 class Writer {
  public:
@@ -388,8 +409,9 @@ ConfigLoadResult load_config_string(const std::string& yaml, const std::string& 
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    result.errors.push_back(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                            ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    result.errors.push_back(source + ": YAML syntax error at line " +
+                            std::to_string(e.mark.line + 1) + ", column " +
+                            std::to_string(e.mark.column + 1) + ": " + e.msg);
     return result;
   }
   if (!root.IsDefined() || root.IsNull()) {
@@ -485,7 +507,8 @@ std::string to_yaml(const FrlioConfig& c) {
        "m, LiDAR origin in the IMU frame");
   std::string R = "[";
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) R += number(e.extrinsic.R_i_l(i, j)) + (i == 2 && j == 2 ? "]" : ", ");
+    for (int j = 0; j < 3; ++j)
+      R += number(e.extrinsic.R_i_l(i, j)) + (i == 2 && j == 2 ? "]" : ", ");
   }
   w.kv("extrinsic_R", R, "row-major R_i_l");
   w.kv("filter_size_surf", number(e.filter_size_surf_m), "m");
@@ -562,7 +585,8 @@ std::string to_yaml(const FrlioConfig& c) {
   const FlightParams& f = c.flight;
   std::vector<std::pair<std::string, std::string>> flight_extra;
   for (const auto& [key, value] : c.extra) {
-    if (key.rfind("publish.", 0) == 0) w.kv(key.substr(8), quoted(value), "unknown key, passed through");
+    if (key.rfind("publish.", 0) == 0)
+      w.kv(quoted(key.substr(8)), quoted(value), "unknown key, passed through");
     if (key.rfind("flight.", 0) == 0) flight_extra.emplace_back(key.substr(7), value);
   }
 
@@ -571,7 +595,8 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("chain_after_s", number(f.chain_after_s));
   w.kv("alpha", number(f.alpha));
   w.kv("imu_only_horizon_s", number(f.imu_only_horizon_s));
-  for (const auto& [key, value] : flight_extra) w.kv(key, quoted(value), "unknown key, passed through");
+  for (const auto& [key, value] : flight_extra)
+    w.kv(quoted(key), quoted(value), "unknown key, passed through");
 
   w.section("pcd_save");
   w.kv("pcd_save_en", boolean(c.pcd_save.pcd_save_en));

@@ -63,10 +63,12 @@ std::vector<std::string> FrlioConfig::validate() const {
             "must be in [1, 256], got " + std::to_string(p.scan_line));
   c.non_negative(p.blind_m, "preprocess.blind");
   if (std::isfinite(p.blind_m) && p.blind_m >= estimator.det_range_m) {
-    c.require(false, "preprocess.blind", "must be below mapping.det_range, else every point is dropped");
+    c.require(false, "preprocess.blind",
+              "must be below mapping.det_range, else every point is dropped");
   }
   const int unit = static_cast<int>(p.timestamp_unit);
-  c.require(unit >= 0 && unit <= 3, "preprocess.timestamp_unit", "must be 0 (s), 1 (ms), 2 (us) or 3 (ns)");
+  c.require(unit >= 0 && unit <= 3, "preprocess.timestamp_unit",
+            "must be 0 (s), 1 (ms), 2 (us) or 3 (ns)");
   c.in_range(p.scan_rate_hz, 0.1, 100.0, "preprocess.scan_rate");
   c.require(p.point_filter_num >= 1 && p.point_filter_num <= 1000, "preprocess.point_filter_num",
             "must be in [1, 1000], got " + std::to_string(p.point_filter_num));
@@ -136,8 +138,8 @@ std::vector<std::string> FrlioConfig::validate() const {
             "publish.body_frame", "must be non-empty and differ from publish.odom_frame");
 
   c.positive(flight.chain_after_s, "flight.chain_after_s");
-  c.require(std::isfinite(flight.alpha) && flight.alpha > 0.0 && flight.alpha <= 1.0, "flight.alpha",
-            "must be in (0, 1]");
+  c.require(std::isfinite(flight.alpha) && flight.alpha > 0.0 && flight.alpha <= 1.0,
+            "flight.alpha", "must be in (0, 1]");
   c.positive(flight.imu_only_horizon_s, "flight.imu_only_horizon_s");
 
   c.require(pcd_save.interval == -1 || pcd_save.interval >= 1, "pcd_save.interval",

@@ -16,8 +16,10 @@ namespace frlio::io {
 namespace {
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '"')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '"')) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '"'))
+    s.remove_prefix(1);
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '"')) {
     s.remove_suffix(1);
   }
   return s;
@@ -28,7 +30,8 @@ std::vector<std::string_view> split_cells(std::string_view line, char separator)
   size_t start = 0;
   while (true) {
     const size_t end = line.find(separator, start);
-    cells.push_back(trim(line.substr(start, end == std::string_view::npos ? line.npos : end - start)));
+    cells.push_back(
+        trim(line.substr(start, end == std::string_view::npos ? line.npos : end - start)));
     if (end == std::string_view::npos) break;
     start = end + 1;
   }
@@ -73,8 +76,10 @@ CsvTable read_csv(const std::string& path) {
     const std::string where = path + ":" + std::to_string(line_no) + ": ";
     if (!have_header) {
       if (line.find(',') == std::string::npos) {
-        if (line.find(';') != std::string::npos) separator = ';';
-        else if (line.find('\t') != std::string::npos) separator = '\t';
+        if (line.find(';') != std::string::npos)
+          separator = ';';
+        else if (line.find('\t') != std::string::npos)
+          separator = '\t';
       }
       for (std::string_view cell : split_cells(line, separator)) {
         if (cell.empty()) throw FileError(where + "empty column name in header");
@@ -113,7 +118,8 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     : path_(path), columns_(columns.size()) {
   if (columns.empty()) throw std::invalid_argument("CsvWriter: no columns for " + path);
   file_ = std::fopen(path.c_str(), "w");
-  if (file_ == nullptr) throw FileError(path + ": cannot open for writing: " + std::strerror(errno));
+  if (file_ == nullptr)
+    throw FileError(path + ": cannot open for writing: " + std::strerror(errno));
   for (size_t i = 0; i < columns.size(); ++i) {
     if (i > 0) std::fputc(',', file_);
     std::fputs(columns[i].c_str(), file_);
@@ -127,8 +133,9 @@ CsvWriter::~CsvWriter() {
 
 void CsvWriter::write_row(std::span<const double> values) {
   if (values.size() != columns_) {
-    throw std::invalid_argument("CsvWriter(" + path_ + "): row has " + std::to_string(values.size()) +
-                                " values, header has " + std::to_string(columns_));
+    throw std::invalid_argument("CsvWriter(" + path_ + "): row has " +
+                                std::to_string(values.size()) + " values, header has " +
+                                std::to_string(columns_));
   }
   if (file_ == nullptr) throw FileError(path_ + ": write after close");
   for (size_t i = 0; i < values.size(); ++i) {

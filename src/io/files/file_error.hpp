@@ -1,4 +1,5 @@
-// Error type of the plain-file readers/writers (TUM, PCD, CSV): the message names file:line or offset.
+// Error type of the plain-file readers/writers (TUM, PCD, CSV): the message names file:line or
+// offset.
 #pragma once
 
 #include <stdexcept>

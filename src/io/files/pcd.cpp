@@ -46,7 +46,8 @@ uint64_t parse_count(const std::string& path, size_t line_no, const std::string&
   const auto value = detail::parse_double(text);
   if (!value || *value < 0 || *value != static_cast<double>(static_cast<uint64_t>(*value)) ||
       *value > 4e9) {
-    throw FileError(path + ":" + std::to_string(line_no) + ": bad " + key + " value '" + text + "'");
+    throw FileError(path + ":" + std::to_string(line_no) + ": bad " + key + " value '" + text +
+                    "'");
   }
   return static_cast<uint64_t>(*value);
 }
@@ -57,50 +58,37 @@ bool valid_type(char type, int size) {
   return false;
 }
 
+template <typename T>
+double load(const uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return static_cast<double>(v);
+}
+
+// One little-endian field value (type/size validated by valid_type).
 double read_binary_value(const uint8_t* p, char type, int size) {
-  switch (type) {
-    case 'F':
-      if (size == 4) {
-        float v;
-        std::memcpy(&v, p, 4);
-        return v;
-      } else {
-        double v;
-        std::memcpy(&v, p, 8);
-        return v;
-      }
-    case 'I': {
-      if (size == 1) return static_cast<int8_t>(p[0]);
-      if (size == 2) {
-        int16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-      }
-      if (size == 4) {
-        int32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      int64_t v;
-      std::memcpy(&v, p, 8);
-      return static_cast<double>(v);
+  if (type == 'F') return size == 4 ? load<float>(p) : load<double>(p);
+  if (type == 'I') {
+    switch (size) {
+      case 1:
+        return load<int8_t>(p);
+      case 2:
+        return load<int16_t>(p);
+      case 4:
+        return load<int32_t>(p);
+      default:
+        return load<int64_t>(p);
     }
-    default: {
-      if (size == 1) return p[0];
-      if (size == 2) {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-      }
-      if (size == 4) {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      uint64_t v;
-      std::memcpy(&v, p, 8);
-      return static_cast<double>(v);
-    }
+  }
+  switch (size) {
+    case 1:
+      return load<uint8_t>(p);
+    case 2:
+      return load<uint16_t>(p);
+    case 4:
+      return load<uint32_t>(p);
+    default:
+      return load<uint64_t>(p);
   }
 }
 
@@ -139,8 +127,8 @@ PcdHeader read_header(const std::string& path, std::istream& in, size_t& line_no
       header.data = rest[0];
       break;
     } else {
-      throw FileError(path + ":" + std::to_string(line_no) + ": unknown or malformed header line '" +
-                      line + "'");
+      throw FileError(path + ":" + std::to_string(line_no) +
+                      ": unknown or malformed header line '" + line + "'");
     }
   }
   const std::string where = path + ":" + std::to_string(line_no) + ": ";
@@ -160,7 +148,8 @@ PcdHeader read_header(const std::string& path, std::istream& in, size_t& line_no
     field.name = names[i];
     field.size = static_cast<int>(parse_count(path, line_no, "SIZE", sizes[i]));
     field.type = types[i].size() == 1 ? types[i][0] : '?';
-    field.count = counts.empty() ? 1 : static_cast<int>(parse_count(path, line_no, "COUNT", counts[i]));
+    field.count =
+        counts.empty() ? 1 : static_cast<int>(parse_count(path, line_no, "COUNT", counts[i]));
     if (!valid_type(field.type, field.size) || field.count < 1 || field.count > 4096) {
       throw FileError(where + "field '" + field.name + "' has unsupported TYPE/SIZE/COUNT " +
                       types[i] + "/" + sizes[i]);
@@ -215,9 +204,10 @@ void write_pcd(const std::string& path, const PcdCloud& cloud, PcdFormat format)
     char line[128];
     for (size_t i = 0; i < n; ++i) {
       const auto& p = cloud.points[i];
-      int len = with_intensity ? std::snprintf(line, sizeof(line), "%.9g %.9g %.9g %.9g\n", p.x(),
-                                               p.y(), p.z(), cloud.intensity[i])
-                               : std::snprintf(line, sizeof(line), "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
+      int len = with_intensity
+                    ? std::snprintf(line, sizeof(line), "%.9g %.9g %.9g %.9g\n", p.x(), p.y(),
+                                    p.z(), cloud.intensity[i])
+                    : std::snprintf(line, sizeof(line), "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
       out.write(line, len);
     }
   }
@@ -283,8 +273,7 @@ PcdCloud read_pcd(const std::string& path) {
     while (cloud.points.size() < header.points && std::getline(in, line)) {
       ++line_no;
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      const int count =
-          detail::split_tokens(line, tokens.data(), static_cast<int>(tokens.size()));
+      const int count = detail::split_tokens(line, tokens.data(), static_cast<int>(tokens.size()));
       if (static_cast<size_t>(count) != header.record_tokens) {
         throw FileError(path + ":" + std::to_string(line_no) + ": expected " +
                         std::to_string(header.record_tokens) + " values, found " +

@@ -20,7 +20,8 @@ enum class PcdFormat { kAscii, kBinary };
 
 /// Writes a PCD v0.7 file with FIELDS x y z [intensity] as F4, WIDTH = size, HEIGHT = 1.
 /// Throws std::invalid_argument when intensity is neither empty nor points-sized, FileError on I/O.
-void write_pcd(const std::string& path, const PcdCloud& cloud, PcdFormat format = PcdFormat::kBinary);
+void write_pcd(const std::string& path, const PcdCloud& cloud,
+               PcdFormat format = PcdFormat::kBinary);
 
 /// Reads a PCD file with DATA ascii or binary. Fields x, y, z are required (any of the numeric
 /// types F4 F8 I1 I2 I4 U1 U2 U4); intensity is read when present; other fields are skipped.

@@ -71,7 +71,8 @@ std::string parse_tum_line(const std::string& line, TumPose& out) {
   static constexpr const char* kNames[7] = {"x", "y", "z", "qx", "qy", "qz", "qw"};
   for (int i = 0; i < 7; ++i) {
     const auto v = detail::parse_double(tokens[i + 1]);
-    if (!v) return std::string("bad number for ") + kNames[i] + " '" + std::string(tokens[i + 1]) + "'";
+    if (!v)
+      return std::string("bad number for ") + kNames[i] + " '" + std::string(tokens[i + 1]) + "'";
     if (!std::isfinite(*v)) return std::string("non-finite ") + kNames[i];
     values[i] = *v;
   }
@@ -120,7 +121,8 @@ void write_tum(const std::string& path, std::span<const TumPose> poses) {
 
 TumWriter::TumWriter(const std::string& path, bool write_header) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
-  if (file_ == nullptr) throw FileError(path + ": cannot open for writing: " + std::strerror(errno));
+  if (file_ == nullptr)
+    throw FileError(path + ": cannot open for writing: " + std::strerror(errno));
   if (write_header) std::fputs("# timestamp tx ty tz qx qy qz qw\n", file_);
 }
 
@@ -129,7 +131,9 @@ TumWriter::~TumWriter() {
 }
 
 TumWriter::TumWriter(TumWriter&& other) noexcept
-    : path_(std::move(other.path_)), file_(std::exchange(other.file_, nullptr)), count_(other.count_) {}
+    : path_(std::move(other.path_)),
+      file_(std::exchange(other.file_, nullptr)),
+      count_(other.count_) {}
 
 TumWriter& TumWriter::operator=(TumWriter&& other) noexcept {
   if (this != &other) {

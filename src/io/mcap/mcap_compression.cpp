@@ -80,8 +80,8 @@ ChunkDecompressor::ChunkDecompressor() : ctx_(std::make_unique<Contexts>()) {}
 ChunkDecompressor::~ChunkDecompressor() = default;
 
 std::string ChunkDecompressor::check_declared_size(std::string_view compression,
-                                                  std::span<const uint8_t> in,
-                                                  uint64_t declared) const {
+                                                   std::span<const uint8_t> in,
+                                                   uint64_t declared) const {
   uint64_t stored = 0;
   bool known = false;
   if (compression == kCompressionZstd) {
@@ -123,8 +123,8 @@ std::string ChunkDecompressor::check_declared_size(std::string_view compression,
   return {};
 }
 
-std::string ChunkDecompressor::decompress(std::string_view compression,
-                                          std::span<const uint8_t> in, std::span<uint8_t> out) {
+std::string ChunkDecompressor::decompress(std::string_view compression, std::span<const uint8_t> in,
+                                          std::span<uint8_t> out) {
   if (compression == kCompressionZstd) {
     if (ctx_->zstd == nullptr) ctx_->zstd = ZSTD_createDCtx();
     if (ctx_->zstd == nullptr) return "cannot create a zstd decompression context";

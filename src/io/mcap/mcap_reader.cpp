@@ -2,8 +2,6 @@
 // of chunks that may overlap in time.
 #include "io/mcap/mcap_reader.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -14,6 +12,7 @@
 #include "io/mcap/mapped_file.hpp"
 #include "io/mcap/mcap_bytes.hpp"
 #include "io/mcap/mcap_compression.hpp"
+#include "io/mcap/mcap_crc.hpp"
 #include "io/mcap/mcap_format.hpp"
 
 namespace frlio::io {
@@ -25,19 +24,6 @@ namespace {
 
 constexpr size_t kChannelSlots = 65536;
 constexpr int64_t kNoTime = std::numeric_limits<int64_t>::max();
-
-uint32_t crc_of(std::span<const uint8_t> bytes) {
-  const uint8_t* p = bytes.data();
-  size_t n = bytes.size();
-  uLong c = 0;
-  while (n > 0) {
-    const auto piece = static_cast<uInt>(std::min<size_t>(n, 1u << 30));
-    c = crc32(c, p, piece);
-    p += piece;
-    n -= piece;
-  }
-  return static_cast<uint32_t>(c);
-}
 
 std::string hex_op(uint8_t opcode) {
   static constexpr char kDigits[] = "0123456789abcdef";
@@ -135,6 +121,7 @@ struct McapReader::Impl {
   size_t loose_pos = 0;
   std::vector<std::unique_ptr<Source>> active;
   std::vector<std::unique_ptr<Source>> spare;
+  bool reported_budget = false;
 
   // ---------------------------------------------------------------- issues
   void issue(uint64_t offset, std::string problem, std::string topic = {}) {
@@ -154,8 +141,8 @@ struct McapReader::Impl {
     if (pos == range.size()) return RecordStatus::kEnd;
     const uint64_t left = range.size() - pos;
     if (left < mcap::kRecordPrefixBytes) {
-      issue(base + pos, std::string(where) + ": truncated record header (" +
-                            std::to_string(left) + " of 9 bytes)");
+      issue(base + pos, std::string(where) + ": truncated record header (" + std::to_string(left) +
+                            " of 9 bytes)");
       return RecordStatus::kDamaged;
     }
     ByteCursor c(range.data() + pos, left);
@@ -332,7 +319,7 @@ struct McapReader::Impl {
       }
       records = out;
     }
-    if (options.verify_crcs && h.crc != 0 && crc_of(records) != h.crc) {
+    if (options.verify_crcs && h.crc != 0 && mcap::crc32_update(0, records) != h.crc) {
       issue(ref.offset, "Chunk CRC mismatch: chunk skipped");
       return std::nullopt;
     }
@@ -413,7 +400,7 @@ struct McapReader::Impl {
     }
     if (options.verify_crcs && summary_crc != 0) {
       const uint64_t covered = footer_at + mcap::kRecordPrefixBytes + 16 - summary_start;
-      if (crc_of(file.subspan(summary_start, covered)) != summary_crc) {
+      if (mcap::crc32_update(0, file.subspan(summary_start, covered)) != summary_crc) {
         issue(summary_start, "summary CRC mismatch; scanning linearly");
         return false;
       }
@@ -517,8 +504,8 @@ struct McapReader::Impl {
     }
     if (out.offset < mcap::kMagic.size() || out.offset >= data_end ||
         out.length > data_end - out.offset) {
-      issue(at, "ChunkIndex points outside the data section (offset " +
-                    std::to_string(out.offset) + ", length " + std::to_string(out.length) + ")");
+      issue(at, "ChunkIndex points outside the data section (offset " + std::to_string(out.offset) +
+                    ", length " + std::to_string(out.length) + ")");
       return false;
     }
     // With MessageIndex records the map lists every channel; without them it is empty.
@@ -610,7 +597,7 @@ struct McapReader::Impl {
     ByteCursor c(rec.body);
     const uint32_t crc = c.u32();
     if (!options.verify_crcs || !c.ok() || crc == 0) return;
-    if (crc_of(file.first(at)) != crc) issue(at, "data section CRC mismatch");
+    if (mcap::crc32_update(0, file.first(at)) != crc) issue(at, "data section CRC mismatch");
   }
 
   /// Makes a chunk's channel list and counts known by decoding it (files without indexes).
@@ -765,8 +752,10 @@ struct McapReader::Impl {
         if (s != schemas.end()) {
           t.type = s->second.name;
         } else {
-          issue(0, "channel " + std::to_string(id) + " refers to missing schema " +
-                       std::to_string(ch.schema_id), ch.topic);
+          issue(0,
+                "channel " + std::to_string(id) + " refers to missing schema " +
+                    std::to_string(ch.schema_id),
+                ch.topic);
         }
       }
       t.serialization_format = ch.encoding;
@@ -824,6 +813,22 @@ struct McapReader::Impl {
     active.push_back(std::move(src));
   }
 
+  /// True when loading another chunk would exceed max_active_bytes (reported once).
+  bool over_budget(int64_t head) {
+    if (active.empty()) return false;
+    uint64_t held = 0;
+    for (const auto& s : active) held += s->capacity;
+    if (held < options.max_active_bytes) return false;
+    if (!reported_budget) {
+      reported_budget = true;
+      issue(chunks[next_chunk].offset,
+            "chunks overlapping in time exceed " + std::to_string(options.max_active_bytes) +
+                " decompressed bytes; log-time order not guaranteed after " + std::to_string(head) +
+                " ns");
+    }
+    return true;
+  }
+
   void skip_disabled_loose() {
     while (loose_pos < loose.size() && topic_enabled[loose[loose_pos].topic] == 0) ++loose_pos;
   }
@@ -844,7 +849,7 @@ struct McapReader::Impl {
       int64_t head = kNoTime;
       for (const auto& s : active) head = std::min(head, s->refs[s->pos].log_time);
       if (loose_pos < loose.size()) head = std::min(head, loose[loose_pos].log_time);
-      if (next_chunk < chunks.size() && (chunks[next_chunk].start <= head || head == kNoTime)) {
+      if (next_chunk < chunks.size() && chunks[next_chunk].start <= head && !over_budget(head)) {
         const ChunkRef& c = chunks[next_chunk++];
         if (chunk_wanted(c)) load_chunk(c);
         continue;
@@ -911,9 +916,15 @@ std::unique_ptr<McapReader> McapReader::open_memory(std::span<const uint8_t> byt
   return std::unique_ptr<McapReader>(new McapReader(std::move(impl)));
 }
 
-const std::vector<TopicInfo>& McapReader::topics() const { return impl_->topics; }
-int64_t McapReader::start_time_ns() const { return impl_->start_time; }
-int64_t McapReader::end_time_ns() const { return impl_->end_time; }
+const std::vector<TopicInfo>& McapReader::topics() const {
+  return impl_->topics;
+}
+int64_t McapReader::start_time_ns() const {
+  return impl_->start_time;
+}
+int64_t McapReader::end_time_ns() const {
+  return impl_->end_time;
+}
 
 std::string McapReader::message_definition(const std::string& type) const {
   for (const auto& [id, s] : impl_->schemas) {
@@ -937,12 +948,26 @@ void McapReader::seek(int64_t t_ns) {
   impl_->rewind();
 }
 
-bool McapReader::next(BagMessageView& out) { return impl_->next(out); }
-const std::vector<BagIssue>& McapReader::issues() const { return impl_->issues; }
-const std::string& McapReader::profile() const { return impl_->profile; }
-const std::string& McapReader::library() const { return impl_->library; }
-const std::vector<McapMetadata>& McapReader::metadata() const { return impl_->metadata; }
-bool McapReader::indexed() const { return impl_->indexed; }
-size_t McapReader::chunk_count() const { return impl_->chunks.size(); }
+bool McapReader::next(BagMessageView& out) {
+  return impl_->next(out);
+}
+const std::vector<BagIssue>& McapReader::issues() const {
+  return impl_->issues;
+}
+const std::string& McapReader::profile() const {
+  return impl_->profile;
+}
+const std::string& McapReader::library() const {
+  return impl_->library;
+}
+const std::vector<McapMetadata>& McapReader::metadata() const {
+  return impl_->metadata;
+}
+bool McapReader::indexed() const {
+  return impl_->indexed;
+}
+size_t McapReader::chunk_count() const {
+  return impl_->chunks.size();
+}
 
 }  // namespace frlio::io

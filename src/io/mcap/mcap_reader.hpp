@@ -18,6 +18,10 @@ struct McapReadOptions {
   bool use_summary = true;  ///< false forces the linear scan even when a summary exists
   /// Largest uncompressed chunk accepted; bigger claims are reported and skipped.
   uint64_t max_chunk_bytes = uint64_t{1} << 30;
+  /// Decompressed bytes held at once by chunks that overlap in time. Past it, further chunks
+  /// wait until one drains: memory stays bounded and an issue reports that log-time order may be
+  /// broken there.
+  uint64_t max_active_bytes = uint64_t{1} << 30;
   size_t max_issues = 256;  ///< issues kept; later ones are counted in one final issue
 };
 

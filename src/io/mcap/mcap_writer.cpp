@@ -1,8 +1,6 @@
 // McapWriter: record encoding, chunking, indexes and the summary section.
 #include "io/mcap/mcap_writer.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -13,6 +11,7 @@
 
 #include "io/mcap/mcap_bytes.hpp"
 #include "io/mcap/mcap_compression.hpp"
+#include "io/mcap/mcap_crc.hpp"
 #include "io/mcap/mcap_format.hpp"
 
 namespace frlio::io {
@@ -22,20 +21,8 @@ using mcap::Opcode;
 
 namespace {
 
-uint8_t op(Opcode o) { return static_cast<uint8_t>(o); }
-
-uint32_t crc_update(uint32_t crc, std::span<const uint8_t> bytes) {
-  // zlib's crc32 takes uInt lengths: feed huge ranges in pieces.
-  const uint8_t* p = bytes.data();
-  size_t n = bytes.size();
-  uLong c = crc;
-  while (n > 0) {
-    const auto piece = static_cast<uInt>(std::min<size_t>(n, 1u << 30));
-    c = crc32(c, p, piece);
-    p += piece;
-    n -= piece;
-  }
-  return static_cast<uint32_t>(c);
+uint8_t op(Opcode o) {
+  return static_cast<uint8_t>(o);
 }
 
 /// Buffered file output that tracks the offset and CRCs of what it wrote.
@@ -61,7 +48,7 @@ class FileSink {
                      ": " + std::strerror(errno));
     }
     offset_ += bytes.size();
-    if (crc_on_) crc_ = crc_update(crc_, bytes);
+    if (crc_on_) crc_ = mcap::crc32_update(crc_, bytes);
   }
   /// Starts a fresh CRC over everything written from now on.
   void start_crc() {
@@ -199,7 +186,7 @@ struct McapWriter::Impl {
 
   void flush_chunk() {
     if (chunk.empty()) return;
-    const uint32_t crc = options.chunk_crc ? crc_update(0, chunk) : 0;
+    const uint32_t crc = options.chunk_crc ? mcap::crc32_update(0, chunk) : 0;
     const std::string_view compression = mcap::compression_name(options.compression);
     std::span<const uint8_t> payload = chunk;
     if (options.compression != BagCompression::kNone) {
@@ -507,8 +494,14 @@ void McapWriter::close() {
   m.finish();
 }
 
-const McapWriteStats& McapWriter::stats() const { return impl_->stats; }
-const std::string& McapWriter::path() const { return impl_->path; }
-bool McapWriter::is_open() const { return impl_->open; }
+const McapWriteStats& McapWriter::stats() const {
+  return impl_->stats;
+}
+const std::string& McapWriter::path() const {
+  return impl_->path;
+}
+bool McapWriter::is_open() const {
+  return impl_->open;
+}
 
 }  // namespace frlio::io

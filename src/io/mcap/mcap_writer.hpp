@@ -19,9 +19,9 @@ struct McapWriteOptions {
   int compression_level = 1;  ///< zstd level (0 = library default); lz4 acceleration level
   std::string profile = "ros2";
   std::string library = "fr-lio";
-  bool chunk_crc = true;             ///< uncompressed CRC in each Chunk (0 when false)
-  bool data_crc = true;              ///< DataEnd CRC over the data section
-  bool summary_crc = true;           ///< Footer CRC over summary + summary offsets
+  bool chunk_crc = true;              ///< uncompressed CRC in each Chunk (0 when false)
+  bool data_crc = true;               ///< DataEnd CRC over the data section
+  bool summary_crc = true;            ///< Footer CRC over summary + summary offsets
   bool write_message_indexes = true;  ///< MessageIndex records after each chunk
   bool write_summary = true;          ///< false: no summary, Footer offsets 0 (a streaming file)
   bool write_summary_offsets = true;  ///< SummaryOffset records (only with write_summary)

@@ -26,8 +26,8 @@ struct ConvertReport {
   std::map<std::string, uint64_t> transcode_failures;
   /// Messages kept although the codec found them inconsistent (e.g. CustomMsg point_num).
   uint64_t inconsistent_kept = 0;
-  std::vector<std::string> warnings;  ///< bounded; first failures with their reasons
-  std::vector<BagIssue> input_issues;  ///< the reader's issues at the end
+  std::vector<std::string> warnings;        ///< bounded; first failures with their reasons
+  std::vector<BagIssue> input_issues;       ///< the reader's issues at the end
   std::vector<std::string> missing_topics;  ///< requested topics the input does not have
 };
 

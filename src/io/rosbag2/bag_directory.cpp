@@ -102,8 +102,8 @@ std::unique_ptr<BagReader> open_bag_directory(const std::string& dir) {
   std::vector<std::string> files;
   for (const std::string& rel : listed) {
     if (!is_safe_relative(rel)) {
-      issues.push_back(BagIssue{meta_path, 0, "", "listed file '" + rel +
-                                                      "' is not a path inside the bag; ignored"});
+      issues.push_back(BagIssue{meta_path, 0, "",
+                                "listed file '" + rel + "' is not a path inside the bag; ignored"});
       continue;
     }
     const std::string full = (fs::path(dir) / rel).string();
@@ -146,14 +146,16 @@ std::unique_ptr<BagReader> open_bag_directory(const std::string& dir) {
   }
   if (parts.empty()) throw BagError(dir + ": no readable storage file: " + first_error);
 
-  auto reader = std::make_unique<MergeReader>(std::move(parts), std::move(opened), std::move(issues));
+  auto reader =
+      std::make_unique<MergeReader>(std::move(parts), std::move(opened), std::move(issues));
   if (have_meta) {
     uint64_t actual = 0;
     for (const TopicInfo& t : reader->topics()) actual += t.message_count;
     if (actual != meta.message_count) {
-      std::vector<BagIssue> extra{BagIssue{meta_path, 0, "",
-                                           "metadata.yaml says " + std::to_string(meta.message_count) +
-                                               " messages, the storage holds " + std::to_string(actual)}};
+      std::vector<BagIssue> extra{
+          BagIssue{meta_path, 0, "",
+                   "metadata.yaml says " + std::to_string(meta.message_count) +
+                       " messages, the storage holds " + std::to_string(actual)}};
       reader->add_issues(std::move(extra));
     }
   }
@@ -209,7 +211,8 @@ class DirectoryWriter final : public BagWriter {
     topics_.push_back(std::move(t));
   }
 
-  void write(const std::string& topic, int64_t log_time_ns, std::span<const uint8_t> data) override {
+  void write(const std::string& topic, int64_t log_time_ns,
+             std::span<const uint8_t> data) override {
     if (closed_) throw BagError(dir_ + ": write after close");
     const auto it = index_.find(topic);
     if (it == index_.end()) throw BagError(dir_ + ": write to undeclared topic " + topic);

@@ -17,6 +17,7 @@ std::unique_ptr<BagReader> open_bag_directory(const std::string& dir);
 
 /// Reads and parses `<dir>/metadata.yaml` when present. Problems are appended to `problems`.
 /// Returns false when the file is absent or unusable.
-bool read_metadata_file(const std::string& dir, BagMetadata& out, std::vector<std::string>& problems);
+bool read_metadata_file(const std::string& dir, BagMetadata& out,
+                        std::vector<std::string>& problems);
 
 }  // namespace frlio::io::rosbag2

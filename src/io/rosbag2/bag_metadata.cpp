@@ -24,7 +24,9 @@ bool read_int(const YAML::Node& node, const char* key, const std::string& where,
   }
   if (!value.IsScalar()) {
     problems.push_back(where + "." + key + ": expected an integer, got a " +
-                       (value.IsMap() ? "map" : value.IsSequence() ? "list" : "null"));
+                       (value.IsMap()        ? "map"
+                        : value.IsSequence() ? "list"
+                                             : "null"));
     return false;
   }
   const std::string& text = value.Scalar();
@@ -68,7 +70,8 @@ void read_nested_ns(const YAML::Node& node, const char* key, const char* inner,
   }
   read_int(value, inner, where + "." + key, out, problems);
   if (out < 0) {
-    problems.push_back(where + "." + key + "." + inner + ": negative (" + std::to_string(out) + ")");
+    problems.push_back(where + "." + key + "." + inner + ": negative (" + std::to_string(out) +
+                       ")");
     out = 0;
   }
 }
@@ -90,8 +93,7 @@ TopicInfo parse_topic(const YAML::Node& entry, const std::string& where,
   read_string(meta, "name", mwhere, topic.name, problems);
   read_string(meta, "type", mwhere, topic.type, problems);
   read_string(meta, "serialization_format", mwhere, topic.serialization_format, problems);
-  read_string(meta, "type_description_hash", mwhere, topic.type_description_hash, problems,
-              false);
+  read_string(meta, "type_description_hash", mwhere, topic.type_description_hash, problems, false);
   const YAML::Node qos = meta["offered_qos_profiles"];
   if (qos && qos.IsScalar()) {
     topic.offered_qos_profiles = qos.Scalar();
@@ -124,9 +126,8 @@ void parse_document(const YAML::Node& info, MetadataParseResult& result) {
   if (topics && topics.IsSequence()) {
     uint64_t sum = 0;
     for (size_t i = 0; i < topics.size(); ++i) {
-      m.topics.push_back(parse_topic(topics[i], where + ".topics_with_message_count[" +
-                                                    std::to_string(i) + "]",
-                                     problems));
+      m.topics.push_back(parse_topic(
+          topics[i], where + ".topics_with_message_count[" + std::to_string(i) + "]", problems));
       sum += m.topics.back().message_count;
     }
     if (sum != m.message_count) {
@@ -196,8 +197,8 @@ bool is_plain_safe(const std::string& s) {
     if (!ok) return false;
   }
   // Words YAML would read as something other than a string.
-  static constexpr const char* kReserved[] = {"true", "false", "null", "yes", "no", "on", "off",
-                                              "True", "False", "Null", "~"};
+  static constexpr const char* kReserved[] = {"true", "false", "null",  "yes",  "no", "on",
+                                              "off",  "True",  "False", "Null", "~"};
   for (const char* r : kReserved) {
     if (s == r) return false;
   }
@@ -210,11 +211,21 @@ std::string yaml_scalar(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           static constexpr char kHex[] = "0123456789abcdef";
@@ -320,7 +331,8 @@ std::string emit_metadata_yaml(const BagMetadata& m) {
       o << "  custom_data: ~\n";
     } else {
       o << "  custom_data:\n";
-      for (const auto& [k, v] : m.custom_data) o << "    " << yaml_scalar(k) << ": " << yaml_scalar(v) << "\n";
+      for (const auto& [k, v] : m.custom_data)
+        o << "    " << yaml_scalar(k) << ": " << yaml_scalar(v) << "\n";
     }
   }
   if (m.version >= 8) o << "  ros_distro: " << yaml_scalar(m.ros_distro) << "\n";
@@ -340,7 +352,9 @@ std::string default_offered_qos_profiles() {
   return s;
 }
 
-int metadata_version_for(RosDistro distro) { return distro == RosDistro::kHumble ? 5 : 9; }
+int metadata_version_for(RosDistro distro) {
+  return distro == RosDistro::kHumble ? 5 : 9;
+}
 
 const char* distro_name(RosDistro distro) {
   return distro == RosDistro::kHumble ? "humble" : "jazzy";

@@ -19,18 +19,18 @@ struct BagFileInfo {
 
 /// The content of metadata.yaml (and of the sqlite3 `metadata` table / MCAP `rosbag2` record).
 struct BagMetadata {
-  int version = 9;                    ///< 5 (Humble) .. 9 (Jazzy)
-  std::string storage_identifier;     ///< "sqlite3" | "mcap"
+  int version = 9;                 ///< 5 (Humble) .. 9 (Jazzy)
+  std::string storage_identifier;  ///< "sqlite3" | "mcap"
   int64_t duration_ns = 0;
   int64_t starting_time_ns = 0;
   uint64_t message_count = 0;
-  std::vector<TopicInfo> topics;      ///< with message_count
-  std::string compression_format;     ///< "" | "zstd" (file-level compression; we never write it)
-  std::string compression_mode;       ///< "" | "FILE" | "MESSAGE"
+  std::vector<TopicInfo> topics;   ///< with message_count
+  std::string compression_format;  ///< "" | "zstd" (file-level compression; we never write it)
+  std::string compression_mode;    ///< "" | "FILE" | "MESSAGE"
   std::vector<std::string> relative_file_paths;
   std::vector<BagFileInfo> files;
   std::vector<std::pair<std::string, std::string>> custom_data;
-  std::string ros_distro;             ///< "humble" | "jazzy" | "" (unknown)
+  std::string ros_distro;  ///< "humble" | "jazzy" | "" (unknown)
 };
 
 /// Result of parsing: what could be read, plus every problem (wrong types, missing keys,

@@ -37,12 +37,18 @@ BagPathKind detect_path(const std::string& path) {
 
 const char* kind_name(BagPathKind kind) {
   switch (kind) {
-    case BagPathKind::kDirectory: return "directory";
-    case BagPathKind::kSqlite3: return "sqlite3";
-    case BagPathKind::kMcap: return "mcap";
-    case BagPathKind::kRos1: return "ros1";
-    case BagPathKind::kMissing: return "missing";
-    case BagPathKind::kUnknown: break;
+    case BagPathKind::kDirectory:
+      return "directory";
+    case BagPathKind::kSqlite3:
+      return "sqlite3";
+    case BagPathKind::kMcap:
+      return "mcap";
+    case BagPathKind::kRos1:
+      return "ros1";
+    case BagPathKind::kMissing:
+      return "missing";
+    case BagPathKind::kUnknown:
+      break;
   }
   return "unknown";
 }

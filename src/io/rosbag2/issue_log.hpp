@@ -1,4 +1,5 @@
-// Bounded list of BagIssue: readers report every problem, but memory stays bounded on hostile input.
+// Bounded list of BagIssue: readers report every problem, but memory stays bounded on hostile
+// input.
 #pragma once
 
 #include <string>
@@ -17,9 +18,9 @@ class IssueLog {
     if (issues_.size() < kMaxIssues) {
       issues_.push_back(std::move(issue));
     } else if (issues_.size() == kMaxIssues) {
-      issues_.push_back(BagIssue{issue.file, 0, "",
-                                 "more than " + std::to_string(kMaxIssues) +
-                                     " issues; further ones are not recorded"});
+      issues_.push_back(BagIssue{
+          issue.file, 0, "",
+          "more than " + std::to_string(kMaxIssues) + " issues; further ones are not recorded"});
     }
   }
   void add(const std::string& file, uint64_t offset, const std::string& topic,

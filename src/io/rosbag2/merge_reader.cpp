@@ -33,8 +33,8 @@ MergeReader::MergeReader(std::vector<std::unique_ptr<BagReader>> parts,
     if (part.reader->start_time_ns() != 0 || part.reader->end_time_ns() != 0) {
       start_ns_ = any_time ? std::min(start_ns_, part.reader->start_time_ns())
                            : part.reader->start_time_ns();
-      end_ns_ = any_time ? std::max(end_ns_, part.reader->end_time_ns())
-                         : part.reader->end_time_ns();
+      end_ns_ =
+          any_time ? std::max(end_ns_, part.reader->end_time_ns()) : part.reader->end_time_ns();
       any_time = true;
     }
     parts_.push_back(std::move(part));
@@ -101,7 +101,8 @@ bool MergeReader::next(BagMessageView& out) {
   const auto& child_topics = part.reader->topics();
   if (part.current.topic >= child_topics.data() &&
       part.current.topic < child_topics.data() + child_topics.size()) {
-    out.topic = &topics_[part.topic_map[static_cast<size_t>(part.current.topic - child_topics.data())]];
+    out.topic =
+        &topics_[part.topic_map[static_cast<size_t>(part.current.topic - child_topics.data())]];
   }
   pending_advance_ = best;
   return true;

@@ -40,9 +40,12 @@ struct Ros1Reader::Impl {
   std::vector<uint8_t> buffer;
 };
 
-bool Ros1Reader::available() { return true; }
+bool Ros1Reader::available() {
+  return true;
+}
 
-Ros1Reader::Ros1Reader(std::string path) : path_(std::move(path)), impl_(std::make_unique<Impl>()) {}
+Ros1Reader::Ros1Reader(std::string path)
+    : path_(std::move(path)), impl_(std::make_unique<Impl>()) {}
 
 Ros1Reader::~Ros1Reader() {
   try {
@@ -105,8 +108,8 @@ void Ros1Reader::rebuild_view() {
     if (filter_.empty()) {
       impl.view = std::make_unique<rosbag::View>(impl.bag, from_ns(seek_ns_));
     } else {
-      impl.view = std::make_unique<rosbag::View>(impl.bag, rosbag::TopicQuery(filter_),
-                                                 from_ns(seek_ns_));
+      impl.view =
+          std::make_unique<rosbag::View>(impl.bag, rosbag::TopicQuery(filter_), from_ns(seek_ns_));
     }
     impl.it = impl.view->begin();
     impl.done = impl.it == impl.view->end();
@@ -136,7 +139,8 @@ bool Ros1Reader::next(BagMessageView& out) {
     const rosbag::MessageInstance& m = *impl.it;
     topic_name = m.getTopic();
     impl.buffer.resize(m.size());
-    ros::serialization::OStream stream(impl.buffer.data(), static_cast<uint32_t>(impl.buffer.size()));
+    ros::serialization::OStream stream(impl.buffer.data(),
+                                       static_cast<uint32_t>(impl.buffer.size()));
     m.write(stream);
     const auto found = impl.topic_index.find(topic_name);
     if (found == impl.topic_index.end()) {
@@ -163,17 +167,23 @@ bool Ros1Reader::next(BagMessageView& out) {
 #else  // !FRLIO_HAVE_ROSBAG
 
 struct Ros1Reader::Impl {};
-bool Ros1Reader::available() { return false; }
+bool Ros1Reader::available() {
+  return false;
+}
 Ros1Reader::Ros1Reader(std::string path) : path_(std::move(path)) {}
 Ros1Reader::~Ros1Reader() = default;
 std::unique_ptr<Ros1Reader> Ros1Reader::open(const std::string& path) {
   throw BagError(path + ": ROS 1 bag support is not built (configure with -DFRLIO_WITH_ROS1=ON)");
 }
-std::string Ros1Reader::message_definition(const std::string&) const { return {}; }
+std::string Ros1Reader::message_definition(const std::string&) const {
+  return {};
+}
 void Ros1Reader::rebuild_view() {}
 void Ros1Reader::set_topic_filter(const std::vector<std::string>&) {}
 void Ros1Reader::seek(int64_t) {}
-bool Ros1Reader::next(BagMessageView&) { return false; }
+bool Ros1Reader::next(BagMessageView&) {
+  return false;
+}
 
 #endif
 

@@ -87,7 +87,8 @@ void Sqlite3Reader::load() {
   // Read-only and immutable-agnostic: a bag on a read-only medium opens too.
   if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr) !=
       SQLITE_OK) {
-    throw BagError(path_ + ": sqlite3 cannot open: " + (db_ ? sqlite3_errmsg(db_) : "out of memory"));
+    throw BagError(path_ +
+                   ": sqlite3 cannot open: " + (db_ ? sqlite3_errmsg(db_) : "out of memory"));
   }
   // A truncated file (recording cut by power loss) has a header claiming more pages than the
   // file holds; sqlite then refuses even the schema unless writable_schema is set, which on a
@@ -200,9 +201,9 @@ void Sqlite3Reader::check_truncation() {
   const uint64_t size = std::filesystem::file_size(path_, ec);
   if (!ec && pages > 0 && page_size * pages > size) {
     log_.add(path_, size, "",
-             "file is truncated: the sqlite3 header describes " + std::to_string(page_size * pages) +
-                 " bytes but the file has " + std::to_string(size) +
-                 "; reading what remains");
+             "file is truncated: the sqlite3 header describes " +
+                 std::to_string(page_size * pages) + " bytes but the file has " +
+                 std::to_string(size) + "; reading what remains");
   }
 }
 
@@ -260,8 +261,9 @@ bool Sqlite3Reader::next(BagMessageView& out) {
     if (rc == SQLITE_DONE) return false;
     if (rc != SQLITE_ROW) {
       // Corruption (truncated file, bad page): report and stop; what came before was delivered.
-      log_.add(path_, 0, "", std::string("sqlite3 error while reading messages: ") +
-                                 sqlite3_errmsg(db_) + "; reading stops here");
+      log_.add(path_, 0, "",
+               std::string("sqlite3 error while reading messages: ") + sqlite3_errmsg(db_) +
+                   "; reading stops here");
       failed_ = true;
       return false;
     }
@@ -280,8 +282,8 @@ bool Sqlite3Reader::next(BagMessageView& out) {
     out.topic = &topic;
     out.log_time_ns = sqlite3_column_int64(iter_, 0);
     out.publish_time_ns = out.log_time_ns;
-    out.data = std::span<const uint8_t>(static_cast<const uint8_t*>(blob),
-                                        static_cast<size_t>(size));
+    out.data =
+        std::span<const uint8_t>(static_cast<const uint8_t*>(blob), static_cast<size_t>(size));
     return true;
   }
   return false;
@@ -307,23 +309,28 @@ Sqlite3Writer::Sqlite3Writer(const std::string& path, RosDistro distro)
     exec("PRAGMA synchronous=OFF;");
     // Table text as rosbag2 creates it (sqlite_master keeps it verbatim).
     exec("CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);");
-    exec("CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
-         "metadata TEXT NOT NULL);");
+    exec(
+        "CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
+        "metadata TEXT NOT NULL);");
     if (distro_ == RosDistro::kHumble) {
-      exec("CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-           "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);");
+      exec(
+          "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+          "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);");
       exec("INSERT INTO schema (schema_version, ros_distro) VALUES (3, 'humble');");
     } else {
-      exec("CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-           "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL,"
-           "type_description_hash TEXT NOT NULL);");
-      exec("CREATE TABLE message_definitions(id INTEGER PRIMARY KEY,topic_type TEXT NOT NULL,"
-           "encoding TEXT NOT NULL,encoded_message_definition TEXT NOT NULL,"
-           "type_description_hash TEXT NOT NULL);");
+      exec(
+          "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+          "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL,"
+          "type_description_hash TEXT NOT NULL);");
+      exec(
+          "CREATE TABLE message_definitions(id INTEGER PRIMARY KEY,topic_type TEXT NOT NULL,"
+          "encoding TEXT NOT NULL,encoded_message_definition TEXT NOT NULL,"
+          "type_description_hash TEXT NOT NULL);");
       exec("INSERT INTO schema (schema_version, ros_distro) VALUES (4, 'jazzy');");
     }
-    exec("CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-         "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
+    exec(
+        "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+        "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
     exec("CREATE INDEX timestamp_idx ON messages (timestamp ASC);");
     const char* sql = "INSERT INTO messages (timestamp, topic_id, data) VALUES (?1, ?2, ?3)";
     if (sqlite3_prepare_v2(db_, sql, -1, &insert_message_, nullptr) != SQLITE_OK) {
@@ -376,7 +383,8 @@ void Sqlite3Writer::add_topic(const TopicInfo& topic, const std::string& message
   sqlite3_bind_text(s.get(), 2, topic.type.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 3, topic.serialization_format.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 4, topic.offered_qos_profiles.c_str(), -1, SQLITE_TRANSIENT);
-  if (jazzy) sqlite3_bind_text(s.get(), 5, topic.type_description_hash.c_str(), -1, SQLITE_TRANSIENT);
+  if (jazzy)
+    sqlite3_bind_text(s.get(), 5, topic.type_description_hash.c_str(), -1, SQLITE_TRANSIENT);
   s.step(db_, path_);
   topics_[topic.name] = Topic{sqlite3_last_insert_rowid(db_), topic.type};
 

@@ -60,15 +60,18 @@ class McapFileWriter final : public StorageFileWriter {
 
 std::unique_ptr<BagReader> open_storage_file(const std::string& path, BagPathKind kind) {
   switch (kind) {
-    case BagPathKind::kSqlite3: return Sqlite3Reader::open(path);
-    case BagPathKind::kRos1: return Ros1Reader::open(path);
+    case BagPathKind::kSqlite3:
+      return Sqlite3Reader::open(path);
+    case BagPathKind::kRos1:
+      return Ros1Reader::open(path);
     case BagPathKind::kMcap:
 #ifndef FRLIO_BAG_NO_MCAP
       return McapReader::open(path);
 #else
       throw BagError(path + ": MCAP support is not built (frlio_io_mcap missing)");
 #endif
-    default: break;
+    default:
+      break;
   }
   throw BagError(path + ": not a bag file (" + kind_name(kind) + ")");
 }
@@ -76,14 +79,16 @@ std::unique_ptr<BagReader> open_storage_file(const std::string& path, BagPathKin
 std::unique_ptr<StorageFileWriter> create_storage_file(const std::string& path,
                                                        const BagWriteOptions& options) {
   switch (options.format) {
-    case BagFormat::kSqlite3: return std::make_unique<Sqlite3FileWriter>(path, options.distro);
+    case BagFormat::kSqlite3:
+      return std::make_unique<Sqlite3FileWriter>(path, options.distro);
     case BagFormat::kMcap:
 #ifndef FRLIO_BAG_NO_MCAP
       return std::make_unique<McapFileWriter>(path, options);
 #else
       throw BagError(path + ": MCAP support is not built (frlio_io_mcap missing)");
 #endif
-    case BagFormat::kRos1: break;
+    case BagFormat::kRos1:
+      break;
   }
   throw BagError(path + ": ROS 1 bags cannot be written");
 }

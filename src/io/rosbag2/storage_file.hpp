@@ -1,4 +1,5 @@
-// One storage file (a .db3 or .mcap) behind the bag directory: open for reading, create for writing.
+// One storage file (a .db3 or .mcap) behind the bag directory: open for reading, create for
+// writing.
 #pragma once
 
 #include <cstdint>

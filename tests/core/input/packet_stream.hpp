@@ -23,8 +23,8 @@ inline LidarPacket make_packet(int64_t t0_ns, int n, int64_t dt_ns, float tag_x 
 }
 
 constexpr int64_t kMs = 1'000'000;
-constexpr int64_t kPacketNs = 10 * kMs;    // 100 Hz packets
-constexpr int kPointsPerPacket = 100;      // 100 µs apart
+constexpr int64_t kPacketNs = 10 * kMs;  // 100 Hz packets
+constexpr int kPointsPerPacket = 100;    // 100 µs apart
 constexpr int64_t kPointDtNs = kPacketNs / kPointsPerPacket;
 
 /// Livox packet k of a stream starting at t0.

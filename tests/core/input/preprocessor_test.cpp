@@ -40,17 +40,17 @@ TEST(Preprocessor, EachStageCountsWhatItDrops) {
   LidarScan in;
   int64_t t = 1000;
   auto add = [&](LidarPoint p) { in.points.push_back(p); };
-  add(pt(2, 0, 0, t++));                                           // kept
-  add(pt(std::numeric_limits<float>::quiet_NaN(), 0, 0, t++));     // invalid
-  add(pt(std::numeric_limits<float>::infinity(), 0, 0, t++));      // invalid
-  add(pt(1e6f, 0, 0, t++));                                        // invalid (absurd)
-  add(pt(3, 0, 0, t++, 4));                                        // line 4 >= scan_line 4
-  add(pt(3, 1, 0, t++, 3, 0x20));                                  // tag return bits 10
-  add(pt(3, 2, 0, t++, 3, 0x10));                                  // kept (second return ok)
-  add(pt(3, 2, 0, t++, 3, 0x10));                                  // duplicate of previous
-  add(pt(0.3f, 0.3f, 0, t++));                                     // blind: r = 0.42 <= 0.5
-  add(pt(0.5f, 0, 0, t++));                                        // blind: r == blind
-  add(pt(0.51f, 0, 0, t++));                                       // kept
+  add(pt(2, 0, 0, t++));                                        // kept
+  add(pt(std::numeric_limits<float>::quiet_NaN(), 0, 0, t++));  // invalid
+  add(pt(std::numeric_limits<float>::infinity(), 0, 0, t++));   // invalid
+  add(pt(1e6f, 0, 0, t++));                                     // invalid (absurd)
+  add(pt(3, 0, 0, t++, 4));                                     // line 4 >= scan_line 4
+  add(pt(3, 1, 0, t++, 3, 0x20));                               // tag return bits 10
+  add(pt(3, 2, 0, t++, 3, 0x10));                               // kept (second return ok)
+  add(pt(3, 2, 0, t++, 3, 0x10));                               // duplicate of previous
+  add(pt(0.3f, 0.3f, 0, t++));                                  // blind: r = 0.42 <= 0.5
+  add(pt(0.5f, 0, 0, t++));                                     // blind: r == blind
+  add(pt(0.51f, 0, 0, t++));                                    // kept
   Preprocessor pre(no_decimation());
   LidarScan out;
   const PreprocessStats st = pre.process(in, out);

@@ -48,8 +48,9 @@ int count_events(const StreamRun& r, AccumulatorEvent::Kind kind) {
 
 void expect_sorted_within_window(const AssembledScan& s) {
   ASSERT_FALSE(s.scan.points.empty());
-  EXPECT_TRUE(std::is_sorted(s.scan.points.begin(), s.scan.points.end(),
-                             [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; }));
+  EXPECT_TRUE(
+      std::is_sorted(s.scan.points.begin(), s.scan.points.end(),
+                     [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; }));
   EXPECT_EQ(s.scan.start_ns, s.scan.points.front().t_ns);
   EXPECT_EQ(s.scan.end_ns, s.scan.points.back().t_ns);
   if (!(s.flags & kScanPassThrough)) {
@@ -209,7 +210,7 @@ TEST(ScanAccumulator, DuplicateAndOutOfOrderPacketsAreDroppedAndCounted) {
   for (int k : {0, 1, 2, 3, 4, 5, 5, 6, 8, 7, 9, 3}) acc.add(livox_packet(kT0, k), r.scans);
   acc.flush(r.scans);
   r.events = acc.take_events();
-  EXPECT_EQ(acc.stats().duplicate_packets, 2);  // the second 5 and the late 3
+  EXPECT_EQ(acc.stats().duplicate_packets, 2);     // the second 5 and the late 3
   EXPECT_EQ(acc.stats().out_of_order_packets, 1);  // 7 after 8
   EXPECT_EQ(count_events(r, AccumulatorEvent::Kind::kDuplicatePacket), 2);
   EXPECT_EQ(count_events(r, AccumulatorEvent::Kind::kOutOfOrderPacket), 1);
@@ -248,7 +249,8 @@ TEST(ScanAccumulator, PassThroughModeNeverGroups) {
   ScanAccumulator acc(p);
   const StreamRun r = feed(acc, kT0, range(0, 4));
   ASSERT_EQ(r.scans.size(), 4u);
-  for (const auto& s : r.scans) EXPECT_EQ(s.scan.points.size(), static_cast<size_t>(kPointsPerPacket));
+  for (const auto& s : r.scans)
+    EXPECT_EQ(s.scan.points.size(), static_cast<size_t>(kPointsPerPacket));
 }
 
 TEST(ScanAccumulator, LongWindowKeepsOffsetsBeyondUint32) {

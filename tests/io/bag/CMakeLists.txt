@@ -6,4 +6,5 @@ frlio_add_gtest(frlio_io_bag_tests
     sqlite3_test.cpp
     directory_test.cpp
     ros1_test.cpp
+    convert_test.cpp
   LIBS frlio_io_bag frlio_io_mcap frlio_io_codec SQLite::SQLite3)

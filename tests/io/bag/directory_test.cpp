@@ -134,9 +134,9 @@ TEST_P(CreateBag, RoundTripThroughDirectoryAndFile) {
     EXPECT_EQ(r->format(), o.format);
     ASSERT_EQ(r->topics().size(), 2u);
     EXPECT_EQ(r->topics()[1].type, "livox_ros_driver2/msg/CustomMsg");
-    EXPECT_EQ(r->message_definition("livox_ros_driver2/msg/CustomMsg"),
-              o.format == BagFormat::kSqlite3 && o.distro == RosDistro::kHumble ? ""
-                                                                                : "custom def");
+    EXPECT_EQ(
+        r->message_definition("livox_ros_driver2/msg/CustomMsg"),
+        o.format == BagFormat::kSqlite3 && o.distro == RosDistro::kHumble ? "" : "custom def");
     EXPECT_EQ(read_all(*r), written) << path;
     EXPECT_TRUE(r->issues().empty()) << r->issues().front().problem;
   }
@@ -154,11 +154,14 @@ BagWriteOptions opts(BagFormat f, RosDistro d, BagCompression c) {
 INSTANTIATE_TEST_SUITE_P(
     Storages, CreateBag,
     ::testing::Values(
-        WriteCase{"Sqlite3Humble", opts(BagFormat::kSqlite3, RosDistro::kHumble, BagCompression::kNone)},
-        WriteCase{"Sqlite3Jazzy", opts(BagFormat::kSqlite3, RosDistro::kJazzy, BagCompression::kNone)},
+        WriteCase{"Sqlite3Humble",
+                  opts(BagFormat::kSqlite3, RosDistro::kHumble, BagCompression::kNone)},
+        WriteCase{"Sqlite3Jazzy",
+                  opts(BagFormat::kSqlite3, RosDistro::kJazzy, BagCompression::kNone)},
         WriteCase{"McapNone", opts(BagFormat::kMcap, RosDistro::kJazzy, BagCompression::kNone)},
         WriteCase{"McapZstd", opts(BagFormat::kMcap, RosDistro::kJazzy, BagCompression::kZstd)},
-        WriteCase{"McapLz4Humble", opts(BagFormat::kMcap, RosDistro::kHumble, BagCompression::kLz4)}),
+        WriteCase{"McapLz4Humble",
+                  opts(BagFormat::kMcap, RosDistro::kHumble, BagCompression::kLz4)}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(CreateBagErrors, RefusesNonEmptyDirectoryAndRos1) {
@@ -200,7 +203,8 @@ std::vector<Recorded> make_split_bag(const std::string& dir, bool with_metadata)
                  TopicInfo{"/b", "std_msgs/msg/String", "cdr", "", "", 5}};
   meta.duration_ns = 29;
   if (with_metadata) std::ofstream(dir + "/metadata.yaml") << emit_metadata_yaml(meta);
-  std::sort(all.begin(), all.end(), [](const Recorded& x, const Recorded& y) { return x.t_ns < y.t_ns; });
+  std::sort(all.begin(), all.end(),
+            [](const Recorded& x, const Recorded& y) { return x.t_ns < y.t_ns; });
   return all;
 }
 

@@ -22,7 +22,8 @@ BagMetadata sample(int version) {
   m.storage_identifier = "sqlite3";
   m.starting_time_ns = 1'700'000'000'123'456'789;
   m.duration_ns = 2'500'000'000;
-  TopicInfo imu{"/livox/imu", "sensor_msgs/msg/Imu", "cdr", default_offered_qos_profiles(),
+  TopicInfo imu{"/livox/imu", "sensor_msgs/msg/Imu",
+                "cdr",        default_offered_qos_profiles(),
                 "RIHS01_abc", 500};
   TopicInfo lidar{"/livox/lidar", "livox_ros_driver2/msg/CustomMsg", "cdr", "", "", 25};
   m.topics = {imu, lidar};
@@ -167,8 +168,9 @@ TEST(BagMetadata, AbsurdCountsAreReportedNotTrusted) {
 }
 
 TEST(BagMetadata, NotMetadataAtAll) {
-  for (const std::string text : {"", "[1, 2", "just a string", "other_root: {a: 1}",
-                                 "rosbag2_bagfile_information: 3", "{{{{{{{{{{{{{{{{", "\x01\xff"}) {
+  for (const std::string text :
+       {"", "[1, 2", "just a string", "other_root: {a: 1}", "rosbag2_bagfile_information: 3",
+        "{{{{{{{{{{{{{{{{", "\x01\xff"}) {
     const MetadataParseResult r = parse_metadata_yaml(text);
     EXPECT_FALSE(r.ok) << text;
     EXPECT_FALSE(r.problems.empty()) << text;

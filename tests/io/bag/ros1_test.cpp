@@ -19,10 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string real(const std::string& rel) { return std::string(FRLIO_SHARED_DATA_DIR) + "/" + rel; }
+std::string real(const std::string& rel) {
+  return std::string(FRLIO_SHARED_DATA_DIR) + "/" + rel;
+}
 
-#define REQUIRE_ROS1_BAG(path)                                             \
-  if (!Ros1Reader::available()) GTEST_SKIP() << "built without ROS 1";     \
+#define REQUIRE_ROS1_BAG(path)                                         \
+  if (!Ros1Reader::available()) GTEST_SKIP() << "built without ROS 1"; \
   if (!fs::exists(path)) GTEST_SKIP() << "shared data absent: " << (path)
 
 const TopicInfo* find_topic(const BagReader& r, const std::string& name) {

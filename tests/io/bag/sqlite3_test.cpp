@@ -89,10 +89,10 @@ TEST(Sqlite3Storage, HumbleSchemaIsExactlyRosbag2s) {
   write_sample(db, RosDistro::kHumble);
   EXPECT_EQ(query_strings(db, "SELECT name FROM sqlite_master WHERE type='table' ORDER BY name"),
             (std::vector<std::string>{"messages", "metadata", "schema", "topics"}));
-  EXPECT_EQ(table_info(db, "topics"),
-            (std::vector<std::string>{"id INTEGER 0 1", "name TEXT 1 0", "type TEXT 1 0",
-                                      "serialization_format TEXT 1 0",
-                                      "offered_qos_profiles TEXT 1 0"}));
+  EXPECT_EQ(
+      table_info(db, "topics"),
+      (std::vector<std::string>{"id INTEGER 0 1", "name TEXT 1 0", "type TEXT 1 0",
+                                "serialization_format TEXT 1 0", "offered_qos_profiles TEXT 1 0"}));
   EXPECT_EQ(table_info(db, "messages"),
             (std::vector<std::string>{"id INTEGER 0 1", "topic_id INTEGER 1 0",
                                       "timestamp INTEGER 1 0", "data BLOB 1 0"}));
@@ -121,20 +121,21 @@ TEST(Sqlite3Storage, JazzySchemaIsExactlyRosbag2s) {
             (std::vector<std::string>{"message_definitions", "messages", "metadata", "schema",
                                       "topics"}));
   EXPECT_EQ(table_info(db, "topics"),
-            (std::vector<std::string>{"id INTEGER 0 1", "name TEXT 1 0", "type TEXT 1 0",
-                                      "serialization_format TEXT 1 0",
-                                      "offered_qos_profiles TEXT 1 0",
-                                      "type_description_hash TEXT 1 0"}));
+            (std::vector<std::string>{
+                "id INTEGER 0 1", "name TEXT 1 0", "type TEXT 1 0", "serialization_format TEXT 1 0",
+                "offered_qos_profiles TEXT 1 0", "type_description_hash TEXT 1 0"}));
   EXPECT_EQ(table_info(db, "message_definitions"),
             (std::vector<std::string>{"id INTEGER 0 1", "topic_type TEXT 1 0", "encoding TEXT 1 0",
                                       "encoded_message_definition TEXT 1 0",
                                       "type_description_hash TEXT 1 0"}));
   EXPECT_EQ(query_strings(db, "SELECT * FROM schema"), std::vector<std::string>{"4|jazzy"});
-  EXPECT_EQ(query_strings(db, "SELECT topic_type, encoding, encoded_message_definition, "
-                              "type_description_hash FROM message_definitions ORDER BY id"),
-            (std::vector<std::string>{"sensor_msgs/msg/Imu|ros2msg|std_msgs/Header header\n|RIHS01_1234",
-                                      "livox_ros_driver2/msg/CustomMsg|unknown||",
-                                      "nav_msgs/msg/Odometry|ros2msg|odom def|"}));
+  EXPECT_EQ(
+      query_strings(db,
+                    "SELECT topic_type, encoding, encoded_message_definition, "
+                    "type_description_hash FROM message_definitions ORDER BY id"),
+      (std::vector<std::string>{"sensor_msgs/msg/Imu|ros2msg|std_msgs/Header header\n|RIHS01_1234",
+                                "livox_ros_driver2/msg/CustomMsg|unknown||",
+                                "nav_msgs/msg/Odometry|ros2msg|odom def|"}));
   EXPECT_EQ(query_strings(db, "SELECT name, type_description_hash FROM topics WHERE id=1"),
             std::vector<std::string>{"/imu|RIHS01_1234"});
 }
@@ -169,8 +170,7 @@ TEST_P(Sqlite3RoundTrip, ReadsEverythingInTimestampOrder) {
   while (r->next(m)) {
     times.push_back(m.log_time_ns);
     if (m.topic->name == "/imu") {
-      EXPECT_EQ(std::vector<uint8_t>(m.data.begin(), m.data.end()),
-                cdr_payload(8, uint8_t(imu)));
+      EXPECT_EQ(std::vector<uint8_t>(m.data.begin(), m.data.end()), cdr_payload(8, uint8_t(imu)));
       ++imu;
     }
     if (m.topic->name == "/lidar" && m.log_time_ns == 1005) {

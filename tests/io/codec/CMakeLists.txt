@@ -8,3 +8,4 @@ frlio_add_gtest(frlio_io_codec_tests
     test_sensor_conversions.cpp
     test_ros1_real_data.cpp
   LIBS frlio_io_codec)
+add_subdirectory(cyclone_oracle)

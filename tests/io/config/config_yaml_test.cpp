@@ -1,5 +1,7 @@
-// YAML loading: shipped configs, round trip, FAST-LIO layouts, unknown keys, type and syntax errors.
+// YAML loading: shipped configs, round trip, FAST-LIO layouts, unknown keys, type and syntax
+// errors.
 #include "io/config/config_yaml.hpp"
+#include "io/config/default_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +14,8 @@ namespace frlio::io {
 namespace {
 
 bool any_starts_with(const std::vector<std::string>& v, const std::string& prefix) {
-  return std::any_of(v.begin(), v.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
+  return std::any_of(v.begin(), v.end(),
+                     [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -22,7 +25,8 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 TEST(ConfigYaml, DefaultMid360ConfigLoadsCleanly) {
-  const ConfigLoadResult r = load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/mid360.yaml");
+  const ConfigLoadResult r =
+      load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/mid360.yaml");
   ASSERT_TRUE(r.ok()) << joined(r.errors);
   EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
   const FrlioConfig& c = r.config;
@@ -41,8 +45,18 @@ TEST(ConfigYaml, DefaultMid360ConfigLoadsCleanly) {
   EXPECT_EQ(c.flight.propagation, PropagationMode::kIntegrated);
 }
 
+TEST(ConfigYaml, BuiltInDefaultIsTheMid360File) {
+  const ConfigLoadResult built_in = load_default_config();
+  ASSERT_TRUE(built_in.ok()) << joined(built_in.errors);
+  EXPECT_TRUE(built_in.warnings.empty()) << joined(built_in.warnings);
+  const ConfigLoadResult file =
+      load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/mid360.yaml");
+  EXPECT_EQ(to_yaml(built_in.config), to_yaml(file.config));
+}
+
 TEST(ConfigYaml, Velodyne16ConfigLoadsCleanly) {
-  const ConfigLoadResult r = load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/velodyne16.yaml");
+  const ConfigLoadResult r =
+      load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/velodyne16.yaml");
   ASSERT_TRUE(r.ok()) << joined(r.errors);
   EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
   EXPECT_EQ(r.config.preprocess.lidar_type, core::LidarType::kVelodyne);
@@ -55,7 +69,7 @@ TEST(ConfigYaml, Velodyne16ConfigLoadsCleanly) {
 TEST(ConfigYaml, RoundTripPreservesEveryField) {
   FrlioConfig c;
   c.common.lid_topic = "/a \"quoted\" topic";
-  c.common.imu_topic = "/imu";
+  c.common.imu_topic = "/imu\t\n\x01\\x";  // control characters and a backslash
   c.common.time_sync_en = true;
   c.preprocess.lidar_type = core::LidarType::kOuster;
   c.preprocess.scan_line = 64;
@@ -99,6 +113,7 @@ TEST(ConfigYaml, RoundTripPreservesEveryField) {
   const FrlioConfig& d = r.config;
   EXPECT_EQ(to_yaml(d), text);
   EXPECT_EQ(d.common.lid_topic, c.common.lid_topic);
+  EXPECT_EQ(d.common.imu_topic, c.common.imu_topic);
   EXPECT_EQ(d.preprocess.blind_m, c.preprocess.blind_m);  // exact: shortest round-trip printing
   EXPECT_EQ(d.preprocess.voxel_mode, core::VoxelMode::kCentroid);
   EXPECT_EQ(d.estimator.extrinsic.R_i_l, c.estimator.extrinsic.R_i_l);
@@ -137,7 +152,8 @@ TEST(ConfigYaml, UnknownKeysWarnWithLineAndAreNotFatal) {
       "colour: blue\n");
   ASSERT_TRUE(r.ok()) << joined(r.errors);
   ASSERT_EQ(r.warnings.size(), 5u) << joined(r.warnings);
-  EXPECT_TRUE(any_starts_with(r.warnings, "common.lid_topik (line 3): unknown key")) << joined(r.warnings);
+  EXPECT_TRUE(any_starts_with(r.warnings, "common.lid_topik (line 3): unknown key"))
+      << joined(r.warnings);
   EXPECT_TRUE(any_starts_with(r.warnings, "mapping.filter_size_surff (line 6): unknown key"));
   EXPECT_TRUE(any_starts_with(r.warnings, "colour (line 11): unknown key"));
   EXPECT_TRUE(any_starts_with(r.warnings, "publish.blend_ms (line 8): unknown key, kept"));
@@ -163,14 +179,17 @@ TEST(ConfigYaml, TypeErrorsNameKeyLineAndValue) {
       "common: [1, 2]\n");
   EXPECT_FALSE(r.ok());
   const auto& e = r.errors;
-  EXPECT_TRUE(any_starts_with(e, "preprocess.blind (line 2): cannot read 'abc' as a number")) << joined(e);
+  EXPECT_TRUE(any_starts_with(e, "preprocess.blind (line 2): cannot read 'abc' as a number"))
+      << joined(e);
   EXPECT_TRUE(any_starts_with(e, "preprocess.scan_line (line 3): cannot read '4.5' as an integer"));
   EXPECT_TRUE(any_starts_with(e, "preprocess.lidar_type (line 4): unknown value 'lidarX'"));
   EXPECT_TRUE(any_starts_with(e, "mapping.extrinsic_T (line 6): expected a list of 3 numbers"));
   EXPECT_TRUE(any_starts_with(e, "mapping.extrinsic_R (line 7): element 8 is not a finite number"));
-  EXPECT_TRUE(any_starts_with(e, "mapping.extrinsic_est_en (line 8): cannot read 'maybe' as a boolean"));
+  EXPECT_TRUE(
+      any_starts_with(e, "mapping.extrinsic_est_en (line 8): cannot read 'maybe' as a boolean"));
   EXPECT_TRUE(any_starts_with(e, "mapping.acc_cov (line 9): must be finite"));
-  EXPECT_TRUE(any_starts_with(e, "init.acc_unit (line 11): unknown value 'furlongs' (expected auto, g, m/s2)"));
+  EXPECT_TRUE(any_starts_with(
+      e, "init.acc_unit (line 11): unknown value 'furlongs' (expected auto, g, m/s2)"));
   EXPECT_TRUE(any_starts_with(e, "common (line 12): expected a mapping of keys"));
 }
 
@@ -180,7 +199,8 @@ TEST(ConfigYaml, SyntaxErrorNamesSourceAndLine) {
   EXPECT_TRUE(any_starts_with(r.errors, "bad.yaml: YAML syntax error at line")) << joined(r.errors);
   const ConfigLoadResult s = load_config_string("- just\n- a list\n", "list.yaml");
   ASSERT_FALSE(s.ok());
-  EXPECT_TRUE(any_starts_with(s.errors, "list.yaml: top level must be a mapping")) << joined(s.errors);
+  EXPECT_TRUE(any_starts_with(s.errors, "list.yaml: top level must be a mapping"))
+      << joined(s.errors);
 }
 
 TEST(ConfigYaml, MissingFileIsAnErrorNamingThePath) {
@@ -234,12 +254,13 @@ TEST(ConfigYaml, EnumsByNameOrNumber) {
   EXPECT_EQ(r.config.preprocess.timestamp_unit, core::TimestampUnit::kMillisecond);
   r = load_config_string("preprocess: {lidar_type: 7}\n");
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(any_starts_with(r.errors, "preprocess.lidar_type: must be 1 (livox)")) << joined(r.errors);
+  EXPECT_TRUE(any_starts_with(r.errors, "preprocess.lidar_type: must be 1 (livox)"))
+      << joined(r.errors);
 }
 
 TEST(ConfigYaml, ValidationErrorsRejectTheConfig) {
-  const ConfigLoadResult r =
-      load_config_string("preprocess:\n  blind: -1\nmapping:\n  cube_side_length: 100\n", "cfg.yaml");
+  const ConfigLoadResult r = load_config_string(
+      "preprocess:\n  blind: -1\nmapping:\n  cube_side_length: 100\n", "cfg.yaml");
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(any_starts_with(r.errors, "cfg.yaml: preprocess.blind: must be a finite number >= 0"))
       << joined(r.errors);

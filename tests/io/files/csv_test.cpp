@@ -44,7 +44,8 @@ TEST(Csv, AcceptsSemicolonAndTabSeparators) {
 
 TEST(Csv, ErrorsNameFileAndLine) {
   testing::TempDir dir;
-  EXPECT_THAT(error_of(dir.write("n.csv", "a,b\n1,2\n3\n")), HasSubstr("n.csv:3: expected 2 cells"));
+  EXPECT_THAT(error_of(dir.write("n.csv", "a,b\n1,2\n3\n")),
+              HasSubstr("n.csv:3: expected 2 cells"));
   EXPECT_THAT(error_of(dir.write("w.csv", "a,b\n1,two\n")),
               HasSubstr("w.csv:2: column 'b': not a number 'two'"));
   EXPECT_THAT(error_of(dir.write("d.csv", "a,a\n")), HasSubstr("duplicate column name 'a'"));

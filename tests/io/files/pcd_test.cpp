@@ -107,11 +107,12 @@ TEST(Pcd, CorruptFilesGiveClearErrors) {
   EXPECT_THAT(error_of(dir.write("nodata.pcd", head)), HasSubstr("no DATA line"));
   EXPECT_THAT(error_of(dir.write("mismatch.pcd", head + "POINTS 3\nDATA ascii\n")),
               HasSubstr("POINTS 3 != WIDTH*HEIGHT"));
-  EXPECT_THAT(error_of(dir.write("noxyz.pcd",
-                                 "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 0\nPOINTS 0\nDATA ascii\n")),
+  EXPECT_THAT(error_of(dir.write(
+                  "noxyz.pcd", "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 0\nPOINTS 0\nDATA ascii\n")),
               HasSubstr("no x/y/z"));
-  EXPECT_THAT(error_of(dir.write("type.pcd", "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 0\n"
-                                             "POINTS 0\nDATA ascii\n")),
+  EXPECT_THAT(error_of(dir.write("type.pcd",
+                                 "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 0\n"
+                                 "POINTS 0\nDATA ascii\n")),
               HasSubstr("unsupported TYPE/SIZE"));
   const std::string ascii = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA ascii\n";
   EXPECT_THAT(error_of(dir.write("few.pcd", ascii + "1 2 3\n")), HasSubstr("header promises 2"));

@@ -72,8 +72,9 @@ TEST(Tum, ErrorsNameFileLineAndProblem) {
               HasSubstr("word.tum:1: bad number for z 'zero'"));
   EXPECT_THAT(error_of(dir.write("q0.tum", "1 0 0 0 0 0 0 0\n")),
               HasSubstr("q0.tum:1: zero-norm quaternion"));
-  EXPECT_THAT(error_of(dir.write("order.tum", "2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n")),
-              HasSubstr("order.tum:2: timestamp 1.000000000 s is not after the previous 2.000000000"));
+  EXPECT_THAT(
+      error_of(dir.write("order.tum", "2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n")),
+      HasSubstr("order.tum:2: timestamp 1.000000000 s is not after the previous 2.000000000"));
   EXPECT_THAT(error_of(dir.file("missing.tum")), HasSubstr("missing.tum: cannot open"));
 }
 
@@ -118,7 +119,8 @@ TEST(Tum, StreamingWriterCountsAndRejectsWriteAfterClose) {
   writer.write(10, Eigen::Vector3d(4, 5, 6), Eigen::Quaterniond::Identity());
   EXPECT_EQ(writer.count(), 2u);
   writer.close();
-  EXPECT_THROW(writer.write(15, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()), FileError);
+  EXPECT_THROW(writer.write(15, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()),
+               FileError);
   const auto back = read_tum(path);
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[1].t_ns, 10);

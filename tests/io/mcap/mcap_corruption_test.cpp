@@ -31,7 +31,8 @@ std::vector<uint8_t> small_file(const TempDir& dir, BagCompression c, uint64_t c
 void expect_subset(const std::vector<SyntheticMessage>& got,
                    const std::vector<SyntheticMessage>& all) {
   for (const auto& m : got) {
-    ASSERT_TRUE(std::find(all.begin(), all.end(), m) != all.end()) << m.topic << " " << m.log_time_ns;
+    ASSERT_TRUE(std::find(all.begin(), all.end(), m) != all.end())
+        << m.topic << " " << m.log_time_ns;
   }
 }
 
@@ -43,7 +44,8 @@ std::vector<SyntheticMessage> short_messages() {
 
 std::string layout_name(const std::pair<BagCompression, uint64_t>& p) {
   const char* names[] = {"none", "zstd", "lz4"};
-  return std::string(names[static_cast<int>(p.first)]) + (p.second == 0 ? "_unchunked" : "_chunked");
+  return std::string(names[static_cast<int>(p.first)]) +
+         (p.second == 0 ? "_unchunked" : "_chunked");
 }
 
 class McapTruncation : public ::testing::TestWithParam<std::pair<BagCompression, uint64_t>> {};
@@ -238,9 +240,9 @@ TEST(McapCorruption, CorruptCompressedPayloadAndUnknownCompression) {
   z.resize(ZSTD_compress(z.data(), z.size(), inner.data(), inner.size(), 1));
   auto garbled = z;
   for (size_t i = 6; i < garbled.size(); ++i) garbled[i] ^= 0xA5;
-  for (auto [payload, compression] : {std::pair{garbled, std::string_view("zstd")},
-                                      std::pair{z, std::string_view("brotli")},
-                                      std::pair{z, std::string_view("lz4")}}) {
+  for (auto [payload, compression] :
+       {std::pair{garbled, std::string_view("zstd")}, std::pair{z, std::string_view("brotli")},
+        std::pair{z, std::string_view("lz4")}}) {
     auto b = file_start();
     add_schema_channel(b);
     add_chunk(b, inner.size(), payload, compression);

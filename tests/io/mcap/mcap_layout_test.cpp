@@ -102,10 +102,10 @@ TEST(McapLayout, UnchunkedFileRecordByRecord) {
   EXPECT_EQ(q, p + 9 + channel_len);
   p = q;
   // Message: channel 1, sequence 0, log 1000, publish 900, payload.
-  const std::vector<uint8_t> want = {0x05, 28, 0, 0, 0, 0, 0, 0, 0,  // op + len 22+6
-                                     1,    0,  0, 0, 0, 0,           // channel, sequence
-                                     0xE8, 3,  0, 0, 0, 0, 0, 0,     // log_time 1000
-                                     0x84, 3,  0, 0, 0, 0, 0, 0,     // publish_time 900
+  const std::vector<uint8_t> want = {0x05, 28, 0, 0, 0,    0,   0, 0, 0,  // op + len 22+6
+                                     1,    0,  0, 0, 0,    0,             // channel, sequence
+                                     0xE8, 3,  0, 0, 0,    0,   0, 0,     // log_time 1000
+                                     0x84, 3,  0, 0, 0,    0,   0, 0,     // publish_time 900
                                      0x00, 1,  0, 0, 0xAB, 0xCD};
   ASSERT_LE(p + want.size(), b.size());
   EXPECT_TRUE(std::equal(want.begin(), want.end(), b.begin() + static_cast<long>(p)));

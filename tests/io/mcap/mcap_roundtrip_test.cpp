@@ -91,7 +91,8 @@ INSTANTIATE_TEST_SUITE_P(Layouts, McapRoundTrip,
                                   (std::get<1>(info.param) ? "_summary" : "_scan");
                          });
 
-std::unique_ptr<McapReader> write_and_open(const TempDir& dir, const std::vector<SyntheticMessage>& msgs,
+std::unique_ptr<McapReader> write_and_open(const TempDir& dir,
+                                           const std::vector<SyntheticMessage>& msgs,
                                            const McapWriteOptions& wo,
                                            const McapReadOptions& ro = {}) {
   const std::string path = dir.file("f.mcap");
@@ -133,9 +134,9 @@ TEST(McapReader, IndexLessChunksAreDecodedForCountsAndFiltering) {
                  [](const auto& m) { return m.topic == "/odom"; });
     EXPECT_EQ(back, want);
     for (const auto& t : r->topics()) {
-      EXPECT_EQ(t.message_count, static_cast<uint64_t>(std::count_if(
-                                     msgs.begin(), msgs.end(),
-                                     [&](const auto& m) { return m.topic == t.name; })));
+      EXPECT_EQ(t.message_count,
+                static_cast<uint64_t>(std::count_if(
+                    msgs.begin(), msgs.end(), [&](const auto& m) { return m.topic == t.name; })));
     }
   }
 }
@@ -172,9 +173,9 @@ TEST(McapReader, StatisticsLessSummaryCountsFromMessageIndexes) {
   EXPECT_TRUE(r->indexed());
   EXPECT_TRUE(r->issues().empty());
   for (const auto& t : r->topics()) {
-    EXPECT_EQ(t.message_count, static_cast<uint64_t>(std::count_if(
-                                   msgs.begin(), msgs.end(),
-                                   [&](const auto& m) { return m.topic == t.name; })));
+    EXPECT_EQ(t.message_count,
+              static_cast<uint64_t>(std::count_if(
+                  msgs.begin(), msgs.end(), [&](const auto& m) { return m.topic == t.name; })));
   }
   EXPECT_EQ(r->start_time_ns(), msgs.front().log_time_ns);
   EXPECT_EQ(r->end_time_ns(), msgs.back().log_time_ns);
@@ -236,7 +237,8 @@ TEST(McapReader, OutOfOrderWritesAndOverlappingChunksComeBackSorted) {
   // Shuffle in windows of 50 so many chunks overlap in time.
   std::mt19937 rng(1);
   for (size_t i = 0; i + 50 <= msgs.size(); i += 25) {
-    std::shuffle(msgs.begin() + static_cast<long>(i), msgs.begin() + static_cast<long>(i + 50), rng);
+    std::shuffle(msgs.begin() + static_cast<long>(i), msgs.begin() + static_cast<long>(i + 50),
+                 rng);
   }
   for (BagCompression c : {BagCompression::kNone, BagCompression::kZstd}) {
     McapWriteOptions wo;
@@ -263,6 +265,32 @@ TEST(McapReader, OutOfOrderWritesAndOverlappingChunksComeBackSorted) {
       EXPECT_EQ(r->end_time_ns(), sorted.back().log_time_ns);
     }
   }
+}
+
+TEST(McapReader, OverlapBeyondMemoryBudgetIsReportedAndStillReadsEverything) {
+  TempDir dir;
+  auto msgs = synthetic_messages(300, 14);
+  std::mt19937 rng(3);
+  std::shuffle(msgs.begin(), msgs.end(), rng);  // every chunk spans nearly the whole time range
+  McapWriteOptions wo;
+  wo.compression = BagCompression::kZstd;
+  wo.chunk_size_bytes = 2048;
+  const std::string path = dir.file("rev.mcap");
+  write_file(path, msgs, wo);
+  McapReadOptions ro;
+  ro.max_active_bytes = 8 * 1024;  // about four decoded chunks
+  auto r = McapReader::open(path, ro);
+  const auto back = read_all(*r);
+  EXPECT_EQ(back.size(), msgs.size());
+  ASSERT_EQ(r->issues().size(), 1u);
+  EXPECT_NE(r->issues()[0].problem.find("order not guaranteed"), std::string::npos);
+  // With the default budget the same file comes back fully sorted.
+  auto sorted = McapReader::open(path);
+  const auto all = read_all(*sorted);
+  EXPECT_TRUE(sorted->issues().empty());
+  EXPECT_TRUE(std::is_sorted(all.begin(), all.end(), [](const auto& a, const auto& b) {
+    return a.log_time_ns < b.log_time_ns;
+  }));
 }
 
 TEST(McapReader, EmptyFileHasTopicsButNoMessages) {

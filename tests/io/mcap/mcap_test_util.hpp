@@ -53,7 +53,9 @@ inline TopicInfo make_topic(const std::string& name, const std::string& type) {
   return t;
 }
 
-inline std::string definition_for(const std::string& type) { return "# definition of " + type + "\nint32 x\n"; }
+inline std::string definition_for(const std::string& type) {
+  return "# definition of " + type + "\nint32 x\n";
+}
 
 /// Messages on three topics with varied sizes (including empty payloads), times increasing.
 inline std::vector<SyntheticMessage> synthetic_messages(size_t n, uint64_t seed) {
@@ -81,7 +83,8 @@ inline void write_file(const std::string& path, const std::vector<SyntheticMessa
   w.add_topic(make_topic("/imu", "sensor_msgs/msg/Imu"), definition_for("sensor_msgs/msg/Imu"));
   w.add_topic(make_topic("/lidar", "livox_ros_driver2/msg/CustomMsg"),
               definition_for("livox_ros_driver2/msg/CustomMsg"));
-  w.add_topic(make_topic("/odom", "nav_msgs/msg/Odometry"), definition_for("nav_msgs/msg/Odometry"));
+  w.add_topic(make_topic("/odom", "nav_msgs/msg/Odometry"),
+              definition_for("nav_msgs/msg/Odometry"));
   for (const auto& m : msgs) w.write(m.topic, m.log_time_ns, m.publish_time_ns, m.data);
   w.close();
 }

@@ -77,13 +77,18 @@ std::string num(double v) {
 template <size_t N>
 std::string arr(const std::array<double, N>& a) {
   std::string s = "[";
-  for (size_t k = 0; k < N; ++k) s += (k ? "," : "") + num(a[k]);
+  for (size_t k = 0; k < N; ++k) {
+    if (k > 0) s += ',';
+    s += num(a[k]);
+  }
   return s + "]";
 }
-std::string vec(const msg::Vector3& v) { return "[" + num(v.x) + "," + num(v.y) + "," + num(v.z) + "]"; }
+std::string vec(const msg::Vector3& v) {
+  return "[" + num(v.x) + "," + num(v.y) + "," + num(v.z) + "]";
+}
 std::string stamp(const msg::Header& h) {
-  return "\"sec\":" + std::to_string(h.stamp.sec) + ",\"nanosec\":" + std::to_string(h.stamp.nanosec) +
-         ",\"frame_id\":\"" + h.frame_id + "\"";
+  return "\"sec\":" + std::to_string(h.stamp.sec) +
+         ",\"nanosec\":" + std::to_string(h.stamp.nanosec) + ",\"frame_id\":\"" + h.frame_id + "\"";
 }
 
 std::string json(const msg::Imu& m) {
@@ -97,10 +102,10 @@ std::string json(const msg::Imu& m) {
 }
 std::string json(const msg::Odometry& m) {
   const auto& p = m.pose.pose;
-  return "{" + stamp(m.header) + ",\"child_frame_id\":\"" + m.child_frame_id +
-         "\",\"position\":[" + num(p.position.x) + "," + num(p.position.y) + "," +
-         num(p.position.z) + "],\"orientation\":[" + num(p.orientation.x) + "," +
-         num(p.orientation.y) + "," + num(p.orientation.z) + "," + num(p.orientation.w) +
+  return "{" + stamp(m.header) + ",\"child_frame_id\":\"" + m.child_frame_id + "\",\"position\":[" +
+         num(p.position.x) + "," + num(p.position.y) + "," + num(p.position.z) +
+         "],\"orientation\":[" + num(p.orientation.x) + "," + num(p.orientation.y) + "," +
+         num(p.orientation.z) + "," + num(p.orientation.w) +
          "],\"pose_covariance\":" + arr(m.pose.covariance) +
          ",\"linear\":" + vec(m.twist.twist.linear) + ",\"angular\":" + vec(m.twist.twist.angular) +
          ",\"twist_covariance\":" + arr(m.twist.covariance) + "}";
@@ -113,9 +118,10 @@ std::string json(const msg::CustomMsg& m) {
                   std::to_string(m.rsvd[2]) + "],\"points\":[";
   for (size_t k = 0; k < m.points.size(); ++k) {
     const auto& p = m.points[k];
-    s += (k ? "," : "") + std::string("[") + std::to_string(p.offset_time) + "," + num(p.x) + "," +
-         num(p.y) + "," + num(p.z) + "," + std::to_string(p.reflectivity) + "," +
-         std::to_string(p.tag) + "," + std::to_string(p.line) + "]";
+    if (k > 0) s += ',';
+    s += "[" + std::to_string(p.offset_time) + "," + num(p.x) + "," + num(p.y) + "," + num(p.z) +
+         "," + std::to_string(p.reflectivity) + "," + std::to_string(p.tag) + "," +
+         std::to_string(p.line) + "]";
   }
   return s + "]}";
 }
@@ -142,10 +148,12 @@ std::vector<Written> write_typed(const std::string& path, const McapWriteOptions
   std::vector<Written> out;
   for (int i = 0; i < 40; ++i) {
     const auto imu = make_imu(i);
-    out.push_back({"/livox/imu", imu.header.stamp.to_ns() + 1000, codec::encode_cdr(imu), json(imu)});
+    out.push_back(
+        {"/livox/imu", imu.header.stamp.to_ns() + 1000, codec::encode_cdr(imu), json(imu)});
     if (i % 4 == 0) {
       const auto odom = make_odom(i);
-      out.push_back({"/odom", odom.header.stamp.to_ns() + 2000, codec::encode_cdr(odom), json(odom)});
+      out.push_back(
+          {"/odom", odom.header.stamp.to_ns() + 2000, codec::encode_cdr(odom), json(odom)});
     }
     if (i % 10 == 0) {
       const auto lidar = make_livox(i, 50 + i);
@@ -153,10 +161,12 @@ std::vector<Written> write_typed(const std::string& path, const McapWriteOptions
                      json(lidar)});
     }
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Written& a, const Written& b) { return a.log_time_ns < b.log_time_ns; });
+  std::stable_sort(out.begin(), out.end(), [](const Written& a, const Written& b) {
+    return a.log_time_ns < b.log_time_ns;
+  });
   for (const auto& m : out) w.write(m.topic, m.log_time_ns, m.cdr);
-  w.add_metadata("rosbag2", {{"serialized_metadata", "rosbag2_bagfile_information:\n  version: 9\n"}});
+  w.add_metadata("rosbag2",
+                 {{"serialized_metadata", "rosbag2_bagfile_information:\n  version: 9\n"}});
   w.close();
   return out;
 }
@@ -211,8 +221,8 @@ void write_expected(const std::string& path, const std::vector<Written>& written
 std::pair<int, std::string> run_verify(const std::filesystem::path& js, const std::string& mcap,
                                        const std::string& expected, const TempDir& dir) {
   const std::string log = dir.file("verify.log");
-  const std::string cmd = "node " + (js / "verify.mjs").string() + " " + mcap + " " + expected +
-                          " > " + log + " 2>&1";
+  const std::string cmd =
+      "node " + (js / "verify.mjs").string() + " " + mcap + " " + expected + " > " + log + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream lf(log);
   std::stringstream out;
@@ -237,10 +247,10 @@ TEST(McapInterop, ReferenceTypeScriptReaderDecodesOurFiles) {
     BagCompression compression;
     uint64_t chunk;
   };
-  for (const Case& c : {Case{"zstd", BagCompression::kZstd, 8 * 1024},
-                        Case{"lz4", BagCompression::kLz4, 8 * 1024},
-                        Case{"none", BagCompression::kNone, 8 * 1024},
-                        Case{"unchunked", BagCompression::kNone, 0}}) {
+  for (const Case& c :
+       {Case{"zstd", BagCompression::kZstd, 8 * 1024}, Case{"lz4", BagCompression::kLz4, 8 * 1024},
+        Case{"none", BagCompression::kNone, 8 * 1024},
+        Case{"unchunked", BagCompression::kNone, 0}}) {
     McapWriteOptions wo;
     wo.compression = c.compression;
     wo.chunk_size_bytes = c.chunk;

@@ -1,0 +1,123 @@
+// `frlio replay BAG --out DIR [--config CFG]`: offline, deterministic LIO over a bag.
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "io/config/config_yaml.hpp"
+#include "io/config/default_config.hpp"
+#include "pipeline/replay.hpp"
+
+namespace frlio::apps {
+namespace {
+
+struct ReplayArgs {
+  std::string bag;
+  std::string config;
+  std::string out;
+  std::string lid_topic;
+  std::string imu_topic;
+  bool print_config = false;
+  bool quiet = false;
+};
+
+/// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
+class ProgressBar {
+ public:
+  ProgressBar() : tty_(isatty(STDERR_FILENO) != 0) {}
+  void update(double fraction, int64_t scans) {
+    const int percent = static_cast<int>(fraction * 100.0 + 1e-9);
+    if (tty_) {
+      constexpr int kWidth = 40;
+      const int filled = percent * kWidth / 100;
+      std::fprintf(stderr, "\r[%.*s%*s] %3d%%  %lld scans", filled,
+                   "########################################", kWidth - filled, "", percent,
+                   static_cast<long long>(scans));
+      std::fflush(stderr);
+    } else if (percent / 10 > last_decile_) {
+      last_decile_ = percent / 10;
+      std::fprintf(stderr, "replay: %3d%%  %lld scans\n", percent, static_cast<long long>(scans));
+    }
+  }
+  void done() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool tty_;
+  int last_decile_ = -1;
+};
+
+int run(const ReplayArgs& args) {
+  io::ConfigLoadResult cfg =
+      args.config.empty() ? io::load_default_config() : io::load_config_file(args.config);
+  for (const std::string& w : cfg.warnings)
+    std::fprintf(stderr, "frlio replay: warning: %s\n", w.c_str());
+  if (!args.lid_topic.empty()) cfg.config.common.lid_topic = args.lid_topic;
+  if (!args.imu_topic.empty()) cfg.config.common.imu_topic = args.imu_topic;
+  if (cfg.ok()) {
+    for (std::string& e : cfg.config.validate()) cfg.errors.push_back(std::move(e));
+  }
+  if (!cfg.ok()) {
+    for (const std::string& e : cfg.errors)
+      std::fprintf(stderr, "frlio replay: config error: %s\n", e.c_str());
+    return 2;
+  }
+  if (args.print_config) std::printf("%s", io::to_yaml(cfg.config).c_str());
+
+  pipeline::ReplayOptions opt;
+  opt.bag_path = args.bag;
+  opt.config = cfg.config;
+  opt.out_dir = args.out;
+  auto bar = std::make_shared<ProgressBar>();
+  if (!args.quiet) opt.progress = [bar](double f, int64_t scans) { bar->update(f, scans); };
+  const pipeline::ReplaySummary s = pipeline::run_replay(opt);
+  if (!args.quiet) bar->done();
+  std::printf("%s", pipeline::format_summary(s).c_str());
+  std::printf("  wrote %s/{trajectory.tum, scans.csv%s, config.yaml, summary.txt}\n",
+              args.out.c_str(), cfg.config.pcd_save.pcd_save_en ? ", map.pcd" : "");
+  for (size_t i = 0; i < s.issues.size() && i < 10; ++i) {
+    std::fprintf(stderr, "frlio replay: bag issue: %s\n", s.issues[i].c_str());
+  }
+  if (s.issues.size() > 10)
+    std::fprintf(stderr, "frlio replay: ... %zu more bag issues\n", s.issues.size() - 10);
+  if (s.scans == 0) {
+    std::fprintf(stderr,
+                 "frlio replay: error: no scan was processed (check topics and time sync)\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app, CommandStatus& status) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Run the LIO offline over a bag (single thread, as fast as possible); writes the scan-rate "
+      "trajectory (TUM, IMU frame), the map (PCD), a per-scan CSV and a summary");
+  cmd->add_option("bag", args->bag, "Bag: rosbag2 directory, .db3, .mcap or ROS 1 .bag")
+      ->required();
+  cmd->add_option("--out,-o", args->out, "Output directory (created)")->required();
+  cmd->add_option("--config,-c", args->config,
+                  "YAML config (default: the built-in config/mid360.yaml)");
+  cmd->add_option("--lid-topic", args->lid_topic, "Override common.lid_topic");
+  cmd->add_option("--imu-topic", args->imu_topic, "Override common.imu_topic");
+  cmd->add_flag("--print-config", args->print_config,
+                "Print the effective config (YAML) before running");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress bar");
+  cmd->callback([args, &status] {
+    try {
+      status.exit_code = run(*args);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "frlio replay: error: %s\n", e.what());
+      status.exit_code = 1;
+    }
+  });
+}
+
+}  // namespace frlio::apps

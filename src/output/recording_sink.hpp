@@ -1,0 +1,55 @@
+// An OutputSink that records a run in memory (cheap on the IMU thread: a vector push) and writes
+// it afterwards: IMU-rate TUM and CSV, scan-rate TUM, and an MCAP bag (/odom, /path, /tf,
+// /cloud_registered) that Foxglove opens.
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "output/ros_messages.hpp"
+#include "runtime/output_sink.hpp"
+
+namespace frlio::output {
+
+struct RecordingOptions {
+  FrameNames frames;
+  bool record_clouds = true;    ///< keep each scan's registered points for /cloud_registered
+  std::size_t cloud_stride = 1; ///< keep every n-th registered point
+};
+
+class RecordingSink : public runtime::OutputSink {
+ public:
+  explicit RecordingSink(const RecordingOptions& options);
+
+  void on_odometry(const flight::FlightOutput& out) override;
+  void on_path(const std::vector<runtime::PathPose>& poses) override;
+  void on_scan(const pipeline::ScanOutput& scan) override;
+
+  /// Writes into `dir` (created): odometry.tum, odometry.csv, scans.tum, and the bag `dir/bag`.
+  /// Call after the runtime stopped. Throws io::FileError / io::BagError.
+  void write(const std::string& dir) const;
+
+  [[nodiscard]] const std::vector<flight::FlightOutput>& odometry() const { return odometry_; }
+
+ private:
+  struct Cloud {
+    int64_t t_ns = 0;
+    std::vector<Eigen::Vector3f> points_w;
+  };
+  struct PathSnapshot {
+    int64_t t_ns = 0;
+    std::vector<runtime::PathPose> poses;
+  };
+  RecordingOptions options_;
+  int64_t wall_origin_ns_ = 0;
+  // Each vector has one writer thread (odometry: IMU or mapping; paths: path; scans: mapping).
+  std::vector<flight::FlightOutput> odometry_;
+  std::vector<int64_t> odometry_wall_ns_;
+  std::vector<PathSnapshot> paths_;
+  std::vector<core::NavState> scan_states_;
+  std::vector<Cloud> clouds_;
+};
+
+}  // namespace frlio::output

@@ -1,0 +1,97 @@
+// The threaded runtime a live sensor (or the realtime bag player) feeds: a dedicated IMU thread
+// producing IMU-rate odometry, a mapping thread running the LIO pipeline, and a path thread.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <variant>
+
+#include "flight/forward_propagator.hpp"
+#include "pipeline/lio_pipeline.hpp"
+#include "runtime/anchor_exchange.hpp"
+#include "runtime/bounded_queue.hpp"
+#include "runtime/latency_histogram.hpp"
+#include "runtime/output_sink.hpp"
+#include "runtime/path_builder.hpp"
+#include "runtime/run_report.hpp"
+#include "runtime/runtime_params.hpp"
+#include "runtime/scan_outputs.hpp"
+
+namespace frlio::runtime {
+
+/// Threads and what they touch:
+///  - source threads call push_imu / push_lidar (a queue push: a short lock, never blocked by
+///    processing);
+///  - the IMU thread forwards each sample to the mapping queue, takes a new anchor if one was
+///    published (version check without a lock, a sub-µs copy under one), propagates and calls
+///    OutputSink::on_odometry;
+///  - the mapping thread owns the LioPipeline: accumulation, preprocessing (outside any lock
+///    shared with the IMU path), the IMU/LiDAR sync and the IESKF; it publishes anchors;
+///  - the path thread appends the newest pose at path_rate_hz and calls OutputSink::on_path.
+class FlightRuntime {
+ public:
+  FlightRuntime(const pipeline::PipelineParams& pipeline_params, const RuntimeParams& params,
+                OutputSink& sink);
+  ~FlightRuntime();
+  FlightRuntime(const FlightRuntime&) = delete;
+  FlightRuntime& operator=(const FlightRuntime&) = delete;
+
+  void start();
+  /// Thread-safe; stamps the arrival wall time used for the latency histogram.
+  void push_imu(const core::ImuSample& sample);
+  /// Thread-safe.
+  void push_lidar(core::LidarPacket packet);
+  /// Drains every queue, finishes the pipeline (flushes the last scan) and joins the threads.
+  void stop();
+  /// Valid after stop().
+  [[nodiscard]] RunReport report() const;
+
+ private:
+  struct TimedImu {
+    core::ImuSample sample;
+    int64_t arrival_wall_ns = 0;
+  };
+  using MappingMessage = std::variant<core::ImuSample, core::LidarPacket>;
+
+  void imu_loop();
+  void mapping_loop();
+  void path_loop();
+  void on_scan(const pipeline::ScanOutput& scan);
+  void configure_imu_thread();
+
+  RuntimeParams params_;
+  OutputSink& sink_;
+  std::unique_ptr<pipeline::LioPipeline> pipeline_;  // mapping thread only
+  flight::ForwardPropagator propagator_;             // IMU thread only
+  BoundedQueue<TimedImu> imu_queue_;
+  BoundedQueue<MappingMessage> mapping_queue_;
+  AnchorExchange anchors_;
+  std::atomic<bool> imu_done_{false};
+  std::atomic<bool> running_{false};
+  std::thread imu_thread_, mapping_thread_, path_thread_;
+
+  std::mutex latest_mutex_;  // newest output for the path thread (a copy of 3 vectors)
+  std::optional<PathPose> latest_pose_;
+  PathBuilder path_;  // path thread only
+
+  // Measurements (each written by one thread, read after join).
+  LatencyHistogram imu_to_publish_, publish_interval_, anchor_handover_, scan_total_;
+  int64_t last_publish_wall_ns_ = 0;
+  uint64_t imu_after_anchor_ = 0;
+  uint64_t outputs_ = 0;
+  uint64_t paths_ = 0;
+  int64_t start_wall_ns_ = 0;
+  double wall_s_ = 0;
+  bool pinned_ = false, fifo_ = false;
+  std::string notes_;
+  std::mutex baseline_mutex_;  // scan_rate mode: the mapping thread publishes odometry
+};
+
+/// Monotonic wall clock, ns.
+[[nodiscard]] int64_t wall_now_ns();
+
+}  // namespace frlio::runtime

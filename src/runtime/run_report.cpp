@@ -1,0 +1,86 @@
+// RunReport as Markdown and JSON.
+#include "runtime/run_report.hpp"
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace frlio::runtime {
+
+long peak_rss_kb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+namespace {
+std::string latency_row(const char* name, const LatencySummary& s) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "| %s | %llu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", name,
+                static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us,
+                s.p99_us, s.p999_us, s.max_us);
+  return buf;
+}
+std::string latency_json(const LatencySummary& s) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "{\"count\": %llu, \"mean_us\": %.3f, \"stddev_us\": %.3f, \"p50_us\": %.3f, "
+                "\"p99_us\": %.3f, \"p999_us\": %.3f, \"max_us\": %.3f}",
+                static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us,
+                s.p99_us, s.p999_us, s.max_us);
+  return buf;
+}
+}  // namespace
+
+std::string to_markdown(const RunReport& r) {
+  std::ostringstream os;
+  os << "| quantity | value |\n|---|---|\n";
+  os << "| runtime | " << (r.threaded ? "threaded (IMU, mapping, path threads)" : "deterministic")
+     << " |\n";
+  os << "| IMU samples | " << r.imu_samples << " |\n";
+  os << "| IMU samples after the first anchor | " << r.imu_after_first_anchor << " |\n";
+  os << "| odometry outputs | " << r.outputs << " |\n";
+  os << "| missed (IMU-rate mode) | " << r.missed << " |\n";
+  os << "| queue drops (IMU / mapping) | " << r.imu_queue_dropped << " / "
+     << r.mapping_queue_dropped << " |\n";
+  os << "| paths published | " << r.paths_published << " |\n";
+  os << "| anchors taken / guarded / chains | " << r.propagator.anchors_taken << " / "
+     << r.propagator.anchors_guarded << " / " << r.propagator.chains << " |\n";
+  os << "| scans processed | " << r.pipeline.scans_processed << " |\n";
+  os << "| wall time (s) | " << r.wall_s << " |\n";
+  os << "| peak RSS (MB) | " << r.peak_rss_kb / 1024.0 << " |\n";
+  if (!r.notes.empty()) os << "| notes | " << r.notes << " |\n";
+  os << "\n| distribution (µs) | n | mean | σ | p50 | p99 | p99.9 | max |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  if (r.threaded) {
+    os << latency_row("IMU arrival → publish", r.imu_to_publish);
+    os << latency_row("wall inter-publish interval", r.publish_interval);
+    os << latency_row("anchor hand-over", r.anchor_handover);
+  }
+  os << latency_row("scan processing", r.scan_total);
+  return os.str();
+}
+
+std::string to_json(const RunReport& r) {
+  std::ostringstream os;
+  os << "{\n  \"threaded\": " << (r.threaded ? "true" : "false")
+     << ",\n  \"imu_samples\": " << r.imu_samples
+     << ",\n  \"imu_after_first_anchor\": " << r.imu_after_first_anchor
+     << ",\n  \"outputs\": " << r.outputs << ",\n  \"missed\": " << r.missed
+     << ",\n  \"imu_queue_dropped\": " << r.imu_queue_dropped
+     << ",\n  \"mapping_queue_dropped\": " << r.mapping_queue_dropped
+     << ",\n  \"paths_published\": " << r.paths_published
+     << ",\n  \"anchors_taken\": " << r.propagator.anchors_taken
+     << ",\n  \"anchors_guarded\": " << r.propagator.anchors_guarded
+     << ",\n  \"chains\": " << r.propagator.chains
+     << ",\n  \"scans_processed\": " << r.pipeline.scans_processed
+     << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb
+     << ",\n  \"imu_to_publish\": " << latency_json(r.imu_to_publish)
+     << ",\n  \"publish_interval\": " << latency_json(r.publish_interval)
+     << ",\n  \"anchor_handover\": " << latency_json(r.anchor_handover)
+     << ",\n  \"scan_total\": " << latency_json(r.scan_total) << "\n}\n";
+  return os.str();
+}
+
+}  // namespace frlio::runtime

@@ -1,0 +1,33 @@
+// Parameters of the runtimes (threaded and deterministic).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "flight/flight_params.hpp"
+
+namespace frlio::runtime {
+
+/// What is published as odometry.
+enum class OutputMode {
+  kImuRate,   ///< flight-ready: one output per IMU sample, propagated from the anchor
+  kScanRate,  ///< FAST-LIO baseline: one output per scan at scan end, zero twist
+};
+
+struct RuntimeParams {
+  OutputMode mode = OutputMode::kImuRate;
+  flight::FlightParams flight;
+  double path_rate_hz = 10.0;
+  std::size_t path_max_poses = 36'000;  ///< one hour at 10 Hz; oldest dropped beyond
+  std::size_t imu_queue_capacity = 4'000;
+  std::size_t mapping_queue_capacity = 20'000;  ///< IMU + LiDAR messages waiting for mapping
+  int imu_thread_cpu = -1;       ///< >= 0: pin the IMU thread to this CPU
+  bool imu_thread_fifo = false;  ///< try SCHED_FIFO for the IMU thread (needs privileges)
+  /// Deterministic runtime: an anchor becomes usable this long after max(scan end, the IMU time
+  /// that completed the scan) — a modelled processing latency, so results are reproducible.
+  int64_t modelled_latency_ns = 20'000'000;
+  /// Deterministic runtime: use each scan's measured processing time instead (not reproducible).
+  bool use_measured_latency = false;
+};
+
+}  // namespace frlio::runtime

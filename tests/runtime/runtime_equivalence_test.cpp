@@ -1,0 +1,132 @@
+// The threaded runtime produces the same corrected states as the deterministic runtime on the
+// same input; IMU-rate mode outputs every IMU sample after the first anchor; baseline mode one
+// output per scan with zero twist.
+#include <mutex>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "runtime/deterministic_runtime.hpp"
+#include "runtime/flight_runtime.hpp"
+#include "sim/flight.hpp"
+
+namespace frlio::runtime {
+namespace {
+
+struct Recorder : OutputSink {
+  std::mutex mutex;
+  std::vector<flight::FlightOutput> odometry;
+  std::vector<core::NavState> scan_states;
+  std::vector<core::ScanStatus> scan_status;
+  std::size_t paths = 0;
+  void on_odometry(const flight::FlightOutput& out) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    odometry.push_back(out);
+  }
+  void on_path(const std::vector<PathPose>&) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++paths;
+  }
+  void on_scan(const pipeline::ScanOutput& scan) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    scan_states.push_back(scan.result.state);
+    scan_status.push_back(scan.result.status);
+  }
+};
+
+const sim::SimulatedFlight& flight_fixture() {
+  static const sim::SimulatedFlight flight = [] {
+    sim::FlightConfig config;
+    config.scene = "arena";
+    config.trajectory = "figure8";
+    config.duration_s = 8.0;
+    config.seed = 7;
+    return sim::simulate(config);
+  }();
+  return flight;
+}
+
+pipeline::PipelineParams pipeline_params() {
+  pipeline::PipelineParams p;
+  p.estimator.filter_size_surf_m = 0.3;
+  p.estimator.filter_size_map_m = 0.3;
+  return p;
+}
+
+// Feeds the flight in receive order (merging the IMU and LiDAR streams by receive time).
+template <typename Runtime>
+void feed(const sim::SimulatedFlight& f, Runtime& rt) {
+  std::size_t i = 0, l = 0;
+  while (i < f.imu.size() || l < f.lidar.size()) {
+    const bool take_imu = l >= f.lidar.size() ||
+                          (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
+    if (take_imu) {
+      rt.push_imu(f.imu[i++]);
+    } else {
+      rt.push_lidar(f.lidar[l++]);
+    }
+  }
+}
+
+TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
+  const sim::SimulatedFlight& f = flight_fixture();
+  RuntimeParams params;
+  Recorder det_rec, thr_rec;
+  {
+    DeterministicRuntime det(pipeline_params(), params, det_rec);
+    feed(f, det);
+    det.finish();
+  }
+  FlightRuntime thr(pipeline_params(), params, thr_rec);
+  thr.start();
+  feed(f, thr);
+  thr.stop();
+  ASSERT_GT(det_rec.scan_states.size(), 50u);
+  ASSERT_EQ(det_rec.scan_states.size(), thr_rec.scan_states.size());
+  for (std::size_t k = 0; k < det_rec.scan_states.size(); ++k) {
+    EXPECT_EQ(det_rec.scan_status[k], thr_rec.scan_status[k]) << "scan " << k;
+    EXPECT_EQ(det_rec.scan_states[k].t_ns, thr_rec.scan_states[k].t_ns);
+    EXPECT_EQ(det_rec.scan_states[k].p_w_i, thr_rec.scan_states[k].p_w_i) << "scan " << k;
+    EXPECT_EQ(det_rec.scan_states[k].R_w_i, thr_rec.scan_states[k].R_w_i) << "scan " << k;
+  }
+  const RunReport r = thr.report();
+  EXPECT_EQ(r.missed, 0u);
+  EXPECT_EQ(r.imu_queue_dropped, 0u);
+  EXPECT_EQ(r.mapping_queue_dropped, 0u);
+  EXPECT_GT(r.outputs, 1000u);
+}
+
+TEST(Runtime, ImuRateOutputsEverySampleAfterInitWithMonotonicStamps) {
+  const sim::SimulatedFlight& f = flight_fixture();
+  Recorder rec;
+  DeterministicRuntime det(pipeline_params(), RuntimeParams{}, rec);
+  feed(f, det);
+  det.finish();
+  const RunReport r = det.report();
+  EXPECT_EQ(r.missed, 0u);
+  ASSERT_GT(rec.odometry.size(), 1000u);
+  for (std::size_t k = 1; k < rec.odometry.size(); ++k) {
+    ASSERT_GT(rec.odometry[k].t_ns, rec.odometry[k - 1].t_ns);
+    ASSERT_TRUE(rec.odometry[k].p_w_i.allFinite() && rec.odometry[k].v_i.allFinite());
+  }
+  EXPECT_GT(rec.paths, 10u);
+}
+
+TEST(Runtime, BaselineModePublishesOncePerScanWithZeroTwist) {
+  const sim::SimulatedFlight& f = flight_fixture();
+  Recorder rec;
+  RuntimeParams params;
+  params.mode = OutputMode::kScanRate;
+  DeterministicRuntime det(pipeline_params(), params, rec);
+  feed(f, det);
+  det.finish();
+  ASSERT_GT(rec.odometry.size(), 50u);
+  EXPECT_LT(rec.odometry.size(), rec.scan_states.size() + 1);
+  for (const auto& out : rec.odometry) {
+    EXPECT_EQ(out.v_i, Eigen::Vector3d::Zero());
+    EXPECT_EQ(out.omega_i, Eigen::Vector3d::Zero());
+  }
+}
+
+}  // namespace
+}  // namespace frlio::runtime
