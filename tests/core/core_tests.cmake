@@ -11,3 +11,9 @@ frlio_add_gtest(frlio_core_tests
     ${_d}/estimator_test.cpp
     ${_d}/synthetic.cpp
   LIBS frlio_core frlio_map)
+if(TARGET frlio_sim)
+  frlio_add_gtest(frlio_core_sim_tests
+    SOURCES ${_d}/estimator_sim_test.cpp
+    LIBS frlio_core frlio_map frlio_sim
+    TIMEOUT 300)
+endif()
