@@ -683,10 +683,11 @@ std::size_t IkdTree::restore_box(const Eigen::AlignedBox3f& box) {
 void IkdTree::knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResult& out) const {
   out.clear();
   const Impl& m = *impl_;
-  if (k <= 0 || m.root == kNil || !finite(query) || std::isnan(max_dist_m)) return;
+  if (k <= 0 || size() == 0 || !finite(query) || std::isnan(max_dist_m)) return;
   const float max_d2 =
       max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
-  KnnHeap heap(static_cast<std::size_t>(k));
+  // Never more than the tree holds: a huge k must not become a huge allocation.
+  KnnHeap heap(std::min(static_cast<std::size_t>(k), size()));
   m.knn(m.root, kNone, query, max_d2, heap);
   const auto found = heap.sorted();
   out.points.reserve(found.size());

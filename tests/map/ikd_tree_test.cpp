@@ -78,6 +78,9 @@ TEST(IkdTree, KLargerThanSizeReturnsAllSorted) {
   ASSERT_EQ(r.points.size(), 6u);
   EXPECT_TRUE(std::is_sorted(r.sq_dist_m2.begin(), r.sq_dist_m2.end()));
   for (const auto& p : r.points) EXPECT_NE(p, pts[3]);
+  // A huge k is bounded by the content, not allocated as asked.
+  tree.knn({0, 0, 1}, std::numeric_limits<int>::max(), 0.0f, r);
+  EXPECT_EQ(r.points.size(), 6u);
 }
 
 TEST(IkdTree, HalfOpenBoxEdges) {

@@ -18,6 +18,8 @@ FlightConfig short_flight(double duration_s = 4.0) {
   c.trajectory = "figure8";
   c.duration_s = duration_s;
   c.seed = 42;
+  // These tests are about timing and faults: a tenth of the point rate keeps them fast.
+  c.lidar.points_per_second = 20000;
   return c;
 }
 
@@ -43,7 +45,8 @@ bool same(const SimulatedFlight& a, const SimulatedFlight& b) {
 }
 
 TEST(SimFlight, DeterministicForASeedAndDifferentAcrossSeeds) {
-  const FlightConfig c = short_flight(2.0);
+  FlightConfig c = short_flight(3.0);
+  c.lidar.points_per_second = 200000;
   const SimulatedFlight a = simulate(c), b = simulate(c);
   EXPECT_TRUE(same(a, b));
   FlightConfig d = c;
@@ -94,10 +97,24 @@ TEST(SimFlight, ImuGapAndClockOffset) {
   c.faults.imu_gaps.push_back({1.0, 0.25});
   c.faults.lidar_clock_offset_s = 0.004;
   const SimulatedFlight f = simulate(c);
-  EXPECT_EQ(f.imu.size(), 600u - 50u);
-  for (const auto& s : f.imu) {
+  FlightConfig no_gap = c;
+  no_gap.faults.imu_gaps.clear();
+  const SimulatedFlight h = simulate(no_gap);
+  size_t in_gap = 0;
+  for (const auto& s : h.imu) {
     const double t = (s.t_ns - c.start_time_ns) * 1e-9;
-    EXPECT_FALSE(t >= 1.0 && t < 1.25);
+    in_gap += t >= 1.0 && t < 1.25;
+  }
+  EXPECT_NEAR(static_cast<double>(in_gap), 50.0, 1.0);  // 0.25 s at 200 Hz (jittered edges)
+  EXPECT_EQ(f.imu.size(), h.imu.size() - in_gap);
+  size_t j = 0;
+  for (const auto& s : h.imu) {
+    const double t = (s.t_ns - c.start_time_ns) * 1e-9;
+    if (t >= 1.0 && t < 1.25) continue;
+    ASSERT_LT(j, f.imu.size());
+    EXPECT_EQ(f.imu[j].t_ns, s.t_ns);  // everything else untouched
+    EXPECT_EQ(f.imu[j].acc_raw, s.acc_raw);
+    ++j;
   }
   for (size_t k = 0; k < f.lidar.size(); ++k) {
     EXPECT_EQ(f.lidar[k].stamp_ns, f.lidar_windows[k].start_ns + 4'000'000);

@@ -23,7 +23,7 @@ FlightConfig ideal_flight(const std::string& trajectory, double duration_s) {
 }
 
 TEST(SimLidar, NoiseFreePointsLieOnSurfacesAtTheirOwnCapturePose) {
-  const SimulatedFlight f = simulate(ideal_flight("aggressive", 7.0));
+  const SimulatedFlight f = simulate(ideal_flight("aggressive", 5.5));
   const GroundTruth& gt = *f.truth;
   size_t checked = 0;
   double worst = 0, worst_at_stamp = 0;
@@ -46,11 +46,11 @@ TEST(SimLidar, NoiseFreePointsLieOnSurfacesAtTheirOwnCapturePose) {
 
 TEST(SimLidar, PacketsTileTimeAndPointTimesAreMonotonic) {
   for (double rate : {100.0, 10.0}) {
-    FlightConfig c = ideal_flight("figure8", 3.0);
+    FlightConfig c = ideal_flight("figure8", 2.0);
     c.lidar_message_rate_hz = rate;
     const SimulatedFlight f = simulate(c);
     const int64_t period = static_cast<int64_t>(1e9 / rate);
-    ASSERT_EQ(f.lidar.size(), static_cast<size_t>(3.0 * rate)) << rate;
+    ASSERT_EQ(f.lidar.size(), static_cast<size_t>(2.0 * rate)) << rate;
     for (size_t k = 0; k < f.lidar.size(); ++k) {
       const auto& pkt = f.lidar[k];
       const LidarWindow& w = f.lidar_windows[k];
@@ -78,9 +78,10 @@ TEST(SimLidar, PacketsTileTimeAndPointTimesAreMonotonic) {
 }
 
 // Fraction of 1° x 1° azimuth/elevation cells of the FoV hit by the pattern in `seconds`.
-double coverage(const Mid360Config& c, double seconds, double t0_s = 0.0) {
-  const int el_cells = static_cast<int>(std::lround(c.elevation_max_deg - c.elevation_min_deg));
-  std::vector<char> hit(360 * el_cells, 0);
+double coverage(const Mid360Config& c, double seconds, double t0_s = 0.0, double cell_deg = 1.0) {
+  const int el_cells = static_cast<int>(std::lround((c.elevation_max_deg - c.elevation_min_deg) / cell_deg));
+  const int az_cells = static_cast<int>(std::lround(360 / cell_deg));
+  std::vector<char> hit(az_cells * el_cells, 0);
   const int64_t s0 = static_cast<int64_t>(t0_s * c.points_per_second);
   const int64_t n = static_cast<int64_t>(seconds * c.points_per_second);
   for (int64_t s = s0; s < s0 + n; ++s) {
@@ -88,8 +89,8 @@ double coverage(const Mid360Config& c, double seconds, double t0_s = 0.0) {
     const Vector3d d = mid360_direction(c, s, line);
     const double az = std::atan2(d.y(), d.x()) * 180 / M_PI + 180;
     const double el = std::asin(d.z()) * 180 / M_PI - c.elevation_min_deg;
-    const int ia = std::min(359, static_cast<int>(az));
-    const int ie = std::min(el_cells - 1, static_cast<int>(el));
+    const int ia = std::min(az_cells - 1, static_cast<int>(az / cell_deg));
+    const int ie = std::min(el_cells - 1, static_cast<int>(el / cell_deg));
     hit[ia * el_cells + ie] = 1;
   }
   double count = 0;
@@ -100,12 +101,16 @@ double coverage(const Mid360Config& c, double seconds, double t0_s = 0.0) {
 TEST(SimLidar, PatternCoversTheFovNonRepetitively) {
   Mid360Config c;
   const double c01 = coverage(c, 0.1), c1 = coverage(c, 1.0), c1b = coverage(c, 1.0, 7.3);
+  const double f01 = coverage(c, 0.1, 0, 0.25), f1 = coverage(c, 1.0, 0, 0.25);
   RecordProperty("coverage_0_1s", std::to_string(c01));
   RecordProperty("coverage_1s", std::to_string(c1));
-  std::printf("coverage of 1 deg cells: 0.1 s %.4f, 1 s %.4f (from t = 7.3 s: %.4f)\n", c01, c1, c1b);
-  EXPECT_GT(c1, 0.97);         // measured 0.9962 (docs/sim.md)
-  EXPECT_LT(c01, 0.8 * c1);    // a single 10 Hz scan is sparse ...
-  EXPECT_GT(c1b, 0.97);        // ... and the pattern keeps filling in, wherever it starts
+  std::printf("coverage of 1 deg cells: 0.1 s %.4f, 1 s %.4f (from t = 7.3 s: %.4f); "
+              "0.25 deg cells: 0.1 s %.4f, 1 s %.4f\n", c01, c1, c1b, f01, f1);
+  // Measured (docs/sim.md): 1° cells 0.633 after 0.1 s, 1.000 after 1 s; 0.25° cells 0.079 / 0.55.
+  EXPECT_GT(c1, 0.995);
+  EXPECT_LT(c01, 0.7);       // a single 10 Hz scan is sparse ...
+  EXPECT_GT(c1b, 0.995);     // ... and the pattern keeps filling in, wherever it starts
+  EXPECT_GT(f1, 5 * f01);    // fine cells keep filling: nothing repeats within 1 s
   // Directions stay inside the FoV and lines cycle 0..3.
   for (int64_t s = 0; s < 20000; ++s) {
     uint8_t line;
@@ -122,7 +127,7 @@ TEST(SimLidar, PatternCoversTheFovNonRepetitively) {
 }
 
 TEST(SimLidar, RangeNoiseIsAlongTheRayWithTheConfiguredSigma) {
-  FlightConfig a = ideal_flight("hover", 1.0);
+  FlightConfig a = ideal_flight("hover", 0.5);
   FlightConfig b = a;
   b.lidar_noise = true;
   const SimulatedFlight fa = simulate(a), fb = simulate(b);

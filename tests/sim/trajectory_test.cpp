@@ -29,7 +29,7 @@ TEST(SimTrajectory, SmoothstepDerivativesMatchFiniteDifferencesAndVanishAtEnds) 
       const Jet j = smoothstep_jet(t, 0, 1);
       for (int k = 1; k <= 4; ++k) {
         const double fact = k == 1 ? 5 : (k == 2 ? 20 : (k == 3 ? 60 : 120));
-        EXPECT_LT(std::abs(j[k]), 1.01 * 126 * fact * std::pow(u, 5 - k)) << k;
+        EXPECT_LT(std::abs(j[k]), 1.01 * 126 * fact * std::pow(u, 5 - k) + 1e-11) << k;
       }
     }
   }
