@@ -38,11 +38,14 @@ int main(int argc, char** argv) {
       packets += step.lidar.size();
       for (const auto& l : step.lidar) points += l.msg.packet.points.size();
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    std::printf("generate: %.0f s arena figure8, %llu packets, %llu points, %llu imu: wall %.2f s, cpu %.2f s (%.0f points/cpu-s)\n",
-                c.duration_s, static_cast<unsigned long long>(packets),
-                static_cast<unsigned long long>(points), static_cast<unsigned long long>(imu), wall,
-                cpu_seconds() - c0, points / (cpu_seconds() - c0));
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    std::printf(
+        "generate: %.0f s arena figure8, %llu packets, %llu points, %llu imu: wall %.2f s, cpu "
+        "%.2f s (%.0f points/cpu-s)\n",
+        c.duration_s, static_cast<unsigned long long>(packets),
+        static_cast<unsigned long long>(points), static_cast<unsigned long long>(imu), wall,
+        cpu_seconds() - c0, points / (cpu_seconds() - c0));
   }
   if (argc > 2) {
     const std::string out = argv[2];
@@ -52,7 +55,8 @@ int main(int argc, char** argv) {
     frlio::sim::FlightOutputOptions o;
     o.out_dir = out;
     const auto s = frlio::sim::write_flight(c, o);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     std::printf("write_flight (MCAP zstd): %llu lidar msgs: wall %.2f s, cpu %.2f s\n",
                 static_cast<unsigned long long>(s.lidar_messages), wall, cpu_seconds() - c0);
   }

@@ -35,7 +35,9 @@ std::optional<std::string> dds_topic_to_ros(std::string_view dds_topic) {
   if (!dds_topic.starts_with(kTopicPrefix) || dds_topic.size() == kTopicPrefix.size()) {
     return std::nullopt;
   }
-  return "/" + std::string(dds_topic.substr(kTopicPrefix.size()));
+  std::string out(1, '/');  // (append, not operator+: avoids a GCC 12 -Wrestrict false positive)
+  out.append(dds_topic.substr(kTopicPrefix.size()));
+  return out;
 }
 
 std::optional<std::string> ros_type_to_dds(std::string_view ros_type) {

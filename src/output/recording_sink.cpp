@@ -87,13 +87,13 @@ void RecordingSink::write(const std::string& dir) const {
   const std::string bag_dir = dir + "/bag";
   std::filesystem::remove_all(bag_dir);
   std::unique_ptr<io::BagWriter> bag = io::create_bag(bag_dir, bag_options);
-  const std::string qos = io::default_offered_qos_profiles();
+  const std::string qos = io::rosbag2::default_offered_qos_profiles();
   auto add = [&](const std::string& topic, const std::string& type) {
     io::TopicInfo t;
     t.name = topic;
     t.type = type;
     t.offered_qos_profiles = qos;
-    bag->add_topic(t, io::codec::ros2msg_schema(type));
+    bag->add_topic(t, io::codec::ros2msg_schema(type).value_or(""));
   };
   add("/odom", "nav_msgs/msg/Odometry");
   add("/tf", "tf2_msgs/msg/TFMessage");

@@ -9,7 +9,8 @@ namespace frlio::sim {
 TimeWindow parse_time_window(const std::string& text) {
   const auto colon = text.find(':');
   auto bad = [&](const std::string& why) {
-    return std::invalid_argument("bad window '" + text + "' (expected START:LEN in seconds): " + why);
+    return std::invalid_argument("bad window '" + text +
+                                 "' (expected START:LEN in seconds): " + why);
   };
   if (colon == std::string::npos) throw bad("missing ':'");
   TimeWindow w;

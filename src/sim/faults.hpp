@@ -16,7 +16,9 @@ namespace frlio::sim {
 struct TimeWindow {
   double start_s = 0.0;
   double length_s = 0.0;
-  [[nodiscard]] bool contains(double t_s) const { return t_s >= start_s && t_s < start_s + length_s; }
+  [[nodiscard]] bool contains(double t_s) const {
+    return t_s >= start_s && t_s < start_s + length_s;
+  }
 };
 
 /// Parses "START:LEN" (seconds). Throws std::invalid_argument with the offending text.
@@ -46,7 +48,9 @@ class FaultStream {
  public:
   FaultStream(double duplicate_probability, double reorder_probability, uint64_t seed,
               const std::string& topic)
-      : dup_p_(duplicate_probability), reorder_p_(reorder_probability), rng_(seed, "faults." + topic) {}
+      : dup_p_(duplicate_probability),
+        reorder_p_(reorder_probability),
+        rng_(seed, "faults." + topic) {}
 
   void push(T msg, int64_t receive_ns, std::vector<Received<T>>& out) {
     if (held_) {

@@ -19,7 +19,9 @@ Eigen::Isometry3d make_iso(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
   return T;
 }
 
-int64_t seconds_to_ns(double s) { return std::llround(s * 1e9); }
+int64_t seconds_to_ns(double s) {
+  return std::llround(s * 1e9);
+}
 
 }  // namespace
 
@@ -96,14 +98,17 @@ struct FlightGenerator::Impl {
         mocap_rng(c.seed, "mocap.noise"),
         delay_rng(c.seed, "transport.delay"),
         imu_faults(c.faults.duplicate_probability, c.faults.reorder_probability, c.seed, "imu"),
-        lidar_faults(c.faults.duplicate_probability, c.faults.reorder_probability, c.seed, "lidar") {
+        lidar_faults(c.faults.duplicate_probability, c.faults.reorder_probability, c.seed,
+                     "lidar") {
     duration_ns = seconds_to_ns(c.duration_s);
     total_steps = (duration_ns + kStepNs - 1) / kStepNs;
     ticks_per_lidar = std::llround(100.0 / c.lidar_message_rate_hz);
     lidar_offset_ns = seconds_to_ns(c.faults.lidar_clock_offset_s);
   }
 
-  double rel_s(int64_t t_ns) const { return static_cast<double>(t_ns - config.start_time_ns) * 1e-9; }
+  double rel_s(int64_t t_ns) const {
+    return static_cast<double>(t_ns - config.start_time_ns) * 1e-9;
+  }
 
   bool in_any(const std::vector<TimeWindow>& ws, int64_t t_ns) const {
     for (const auto& w : ws) {
@@ -137,10 +142,12 @@ struct FlightGenerator::Impl {
         const Eigen::Vector3d dr(mocap_rng.gaussian(), mocap_rng.gaussian(), mocap_rng.gaussian());
         m.p_w_m += config.mocap.position_sigma_m * dp;
         const Eigen::Vector3d rot = config.mocap.rotation_sigma_rad * dr;
-        if (rot.norm() > 0) q = q * Eigen::Quaterniond(Eigen::AngleAxisd(rot.norm(), rot.normalized()));
+        if (rot.norm() > 0)
+          q = q * Eigen::Quaterniond(Eigen::AngleAxisd(rot.norm(), rot.normalized()));
       }
       m.q_w_m = q.normalized();
-      out.mocap.push_back({m, t_ns + 2'000'000 + static_cast<int64_t>(1'000'000 * delay_rng.uniform())});
+      out.mocap.push_back(
+          {m, t_ns + 2'000'000 + static_cast<int64_t>(1'000'000 * delay_rng.uniform())});
     }
   }
 
@@ -156,7 +163,8 @@ struct FlightGenerator::Impl {
                    lidar_offset_ns, msg.packet.points);
     if (in_any(config.faults.lidar_dropouts, msg.packet.stamp_ns)) return;
     // The driver publishes once the window is complete.
-    const int64_t rx = msg.window.end_ns + 800'000 + static_cast<int64_t>(400'000 * delay_rng.uniform());
+    const int64_t rx =
+        msg.window.end_ns + 800'000 + static_cast<int64_t>(400'000 * delay_rng.uniform());
     lidar_faults.push(std::move(msg), rx, out.lidar);
   }
 };
@@ -188,12 +196,17 @@ bool FlightGenerator::next(SimStep& step) {
 }
 
 double FlightGenerator::progress() const {
-  return impl_->total_steps == 0 ? 1.0
-                                 : static_cast<double>(impl_->step) / static_cast<double>(impl_->total_steps);
+  return impl_->total_steps == 0
+             ? 1.0
+             : static_cast<double>(impl_->step) / static_cast<double>(impl_->total_steps);
 }
 
-const GroundTruth& FlightGenerator::truth() const { return impl_->truth; }
-const FlightConfig& FlightGenerator::config() const { return impl_->config; }
+const GroundTruth& FlightGenerator::truth() const {
+  return impl_->truth;
+}
+const FlightConfig& FlightGenerator::config() const {
+  return impl_->config;
+}
 
 SimulatedFlight simulate(const FlightConfig& config, const std::function<void(double)>& progress) {
   FlightGenerator gen(config);

@@ -24,8 +24,8 @@ namespace frlio::sim {
 struct MocapConfig {
   double rate_hz = 100.0;
   Eigen::Vector3d t_i_m_m{-0.015, 0.01, 0.065};  ///< marker body origin in the IMU frame
-  double position_sigma_m = 0.0003;               ///< per axis
-  double rotation_sigma_rad = 1.0e-4;             ///< per axis (small-angle)
+  double position_sigma_m = 0.0003;              ///< per axis
+  double rotation_sigma_rad = 1.0e-4;            ///< per axis (small-angle)
   bool noise = true;
 };
 

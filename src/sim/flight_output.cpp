@@ -103,9 +103,9 @@ io::msg::PointCloud2 to_livox_point_cloud2(const core::LidarPacket& packet) {
   m.header.frame_id = kLivoxFrame;
   m.height = 1;
   m.width = static_cast<uint32_t>(packet.points.size());
-  m.fields = {F{"x", 0, F::kFloat32, 1},        F{"y", 4, F::kFloat32, 1},
-              F{"z", 8, F::kFloat32, 1},        F{"intensity", 12, F::kFloat32, 1},
-              F{"tag", 16, F::kUint8, 1},       F{"line", 17, F::kUint8, 1},
+  m.fields = {F{"x", 0, F::kFloat32, 1},         F{"y", 4, F::kFloat32, 1},
+              F{"z", 8, F::kFloat32, 1},         F{"intensity", 12, F::kFloat32, 1},
+              F{"tag", 16, F::kUint8, 1},        F{"line", 17, F::kUint8, 1},
               F{"timestamp", 18, F::kFloat64, 1}};
   m.is_bigendian = false;
   m.point_step = 26;
@@ -159,8 +159,9 @@ std::string sensor_config_yaml(const FlightConfig& c, bool lidar_as_point_cloud2
     << "  time_offset_lidar_to_imu: 0.0\n"
     << "preprocess:\n"
     << "  lidar_type: "
-    << (lidar_as_point_cloud2 ? "4  # generic: Livox driver PointCloud2 (point_step 26, timestamp ns)\n"
-                              : "1  # livox: livox_ros_driver2/CustomMsg\n")
+    << (lidar_as_point_cloud2
+            ? "4  # generic: Livox driver PointCloud2 (point_step 26, timestamp ns)\n"
+            : "1  # livox: livox_ros_driver2/CustomMsg\n")
     << "  scan_line: 4\n"
     << "  blind: 0.5\n"
     << "  timestamp_unit: 3  # ns\n"
@@ -197,7 +198,8 @@ std::string sim_info_yaml(const FlightConfig& c) {
     << "  topic: " << kLidarTopic << "\n"
     << "  message_rate_hz: " << c.lidar_message_rate_hz << "\n"
     << "  points_per_second: " << c.lidar.points_per_second << "\n"
-    << "  elevation_deg: [" << c.lidar.elevation_min_deg << ", " << c.lidar.elevation_max_deg << "]\n"
+    << "  elevation_deg: [" << c.lidar.elevation_min_deg << ", " << c.lidar.elevation_max_deg
+    << "]\n"
     << "  range_m: [" << c.lidar.min_range_m << ", " << c.lidar.max_range_m << "]\n"
     << "  range_bright_m: " << c.lidar.max_range_bright_m << "\n"
     << "  range_noise_sigma_m: " << (c.lidar_noise ? c.lidar.range_noise_sigma_m : 0.0) << "\n"

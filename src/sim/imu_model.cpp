@@ -10,14 +10,20 @@
 namespace frlio::sim {
 namespace {
 
-Eigen::Vector3d gaussian3(RandomStream& r) { return {r.gaussian(), r.gaussian(), r.gaussian()}; }
+Eigen::Vector3d gaussian3(RandomStream& r) {
+  return {r.gaussian(), r.gaussian(), r.gaussian()};
+}
 
 }  // namespace
 
-int64_t ImuModelConfig::period_ns() const { return std::llround(1e9 / rate_hz); }
+int64_t ImuModelConfig::period_ns() const {
+  return std::llround(1e9 / rate_hz);
+}
 
 void ImuModelConfig::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("ImuModelConfig: " + what); };
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("ImuModelConfig: " + what);
+  };
   if (!(rate_hz >= 10 && rate_hz <= 5000)) fail("rate_hz must be in [10, 5000]");
   if (!(jitter_sigma_s >= 0 && jitter_sigma_s < 0.1 / rate_hz)) {
     fail("jitter_sigma_s must be in [0, 0.1 / rate_hz)");
@@ -58,7 +64,8 @@ ImuModel::ImuModel(ImuModelConfig config, const Trajectory& trajectory, int64_t 
       hm.phase_rad = 2 * std::numbers::pi * vib.uniform();
       // Mostly vertical (thrust axis), some lateral shake; gyro: mostly roll/pitch rocking.
       Eigen::Vector3d a(0.3 * (2 * vib.uniform() - 1), 0.3 * (2 * vib.uniform() - 1), 1.0);
-      Eigen::Vector3d g(2 * vib.uniform() - 1, 2 * vib.uniform() - 1, 0.3 * (2 * vib.uniform() - 1));
+      Eigen::Vector3d g(2 * vib.uniform() - 1, 2 * vib.uniform() - 1,
+                        0.3 * (2 * vib.uniform() - 1));
       hm.acc_dir = scale * config_.vibration_acc_m_s2 * a;
       hm.gyro_dir = scale * config_.vibration_gyro_rad_s * g.normalized();
     }
@@ -88,8 +95,8 @@ core::ImuSample ImuModel::sample(int64_t k) {
   const int64_t period = config_.period_ns();
   int64_t t_rel_ns = k * period;
   if (config_.noise && config_.jitter_sigma_s > 0) {
-    const double j = std::clamp(config_.jitter_sigma_s * jitter_rng_.gaussian(), -0.4 / config_.rate_hz,
-                                0.4 / config_.rate_hz);
+    const double j = std::clamp(config_.jitter_sigma_s * jitter_rng_.gaussian(),
+                                -0.4 / config_.rate_hz, 0.4 / config_.rate_hz);
     t_rel_ns += std::llround(j * 1e9);
   }
   const double t_s = static_cast<double>(t_rel_ns) * 1e-9;

@@ -16,23 +16,23 @@ namespace frlio::sim {
 /// Defaults: a BMI088-class consumer MEMS IMU (docs/sim.md lists the sources of each value).
 struct ImuModelConfig {
   double rate_hz = 200.0;
-  double jitter_sigma_s = 20e-6;          ///< Gaussian jitter of the sample instants (clamped ±40 %)
-  bool acc_in_g = true;                   ///< publish acceleration in g (Livox driver) or m/s²
-  double gyro_noise_density = 2.4e-4;     ///< rad/s/√Hz (0.014 °/s/√Hz)
-  double acc_noise_density = 1.7e-3;      ///< m/s²/√Hz (175 µg/√Hz)
-  double gyro_bias_random_walk = 2.0e-5;  ///< rad/s²/√Hz
-  double acc_bias_random_walk = 2.0e-4;   ///< m/s³/√Hz
-  double gyro_turn_on_bias_sigma = 0.005; ///< rad/s per axis, drawn once per seed
-  double acc_turn_on_bias_sigma = 0.05;   ///< m/s² per axis, drawn once per seed
-  double gyro_saturation_rad_s = 34.9;    ///< ±2000 °/s
-  double acc_saturation_m_s2 = 156.9;     ///< ±16 g
+  double jitter_sigma_s = 20e-6;       ///< Gaussian jitter of the sample instants (clamped ±40 %)
+  bool acc_in_g = true;                ///< publish acceleration in g (Livox driver) or m/s²
+  double gyro_noise_density = 2.4e-4;  ///< rad/s/√Hz (0.014 °/s/√Hz)
+  double acc_noise_density = 1.7e-3;   ///< m/s²/√Hz (175 µg/√Hz)
+  double gyro_bias_random_walk = 2.0e-5;   ///< rad/s²/√Hz
+  double acc_bias_random_walk = 2.0e-4;    ///< m/s³/√Hz
+  double gyro_turn_on_bias_sigma = 0.005;  ///< rad/s per axis, drawn once per seed
+  double acc_turn_on_bias_sigma = 0.05;    ///< m/s² per axis, drawn once per seed
+  double gyro_saturation_rad_s = 34.9;     ///< ±2000 °/s
+  double acc_saturation_m_s2 = 156.9;      ///< ±16 g
   /// Rotor vibration: 4 rotors at these shaft rates, each with a 1st and 2nd harmonic (so the
   /// content lies in 100-300 Hz); amplitudes are the peak of the sum's largest axis (body z).
   std::array<double, 4> rotor_hz{118.3, 121.7, 124.9, 127.2};
-  double vibration_acc_m_s2 = 1.0;        ///< peak per rotor-harmonic, mostly along body z
-  double vibration_gyro_rad_s = 0.01;     ///< peak per rotor-harmonic
-  double second_harmonic_ratio = 0.6;     ///< 2nd-harmonic amplitude / 1st
-  bool noise = true;                      ///< white noise, bias walk, turn-on bias, jitter
+  double vibration_acc_m_s2 = 1.0;     ///< peak per rotor-harmonic, mostly along body z
+  double vibration_gyro_rad_s = 0.01;  ///< peak per rotor-harmonic
+  double second_harmonic_ratio = 0.6;  ///< 2nd-harmonic amplitude / 1st
+  bool noise = true;                   ///< white noise, bias walk, turn-on bias, jitter
   bool vibration = true;
 
   [[nodiscard]] int64_t period_ns() const;

@@ -29,7 +29,8 @@ void Mid360Config::validate() const {
   if (!(points_per_second >= 1000.0 && points_per_second <= 2e6)) {
     fail("points_per_second must be in [1e3, 2e6]");
   }
-  if (!(elevation_min_deg < elevation_max_deg) || elevation_min_deg < -90 || elevation_max_deg > 90) {
+  if (!(elevation_min_deg < elevation_max_deg) || elevation_min_deg < -90 ||
+      elevation_max_deg > 90) {
     fail("elevation_min_deg < elevation_max_deg within [-90, 90] required");
   }
   if (!(min_range_m > 0 && min_range_m < max_range_m && max_range_m <= max_range_bright_m)) {
@@ -50,14 +51,15 @@ Eigen::Vector3d mid360_direction(const Mid360Config& c, int64_t slot, uint8_t& l
   // Exact slot time in seconds; the integer part is split off first to keep phases accurate.
   const int64_t period = c.slot_period_ns();
   const int64_t t_ns = slot * period;
-  const double t_s = static_cast<double>(t_ns / 1'000'000'000) +
-                     static_cast<double>(t_ns % 1'000'000'000) * 1e-9;
+  const double t_s =
+      static_cast<double>(t_ns / 1'000'000'000) + static_cast<double>(t_ns % 1'000'000'000) * 1e-9;
   const double az_cycles = c.azimuth_rate_hz * t_s + 0.25 * line;
   const double az = 2.0 * std::numbers::pi * (az_cycles - std::floor(az_cycles));
   // Each head starts its elevation sweep at a different phase (0.13, 0.38, 0.63, 0.88).
   const double el_cycles = c.elevation_rate_hz[line] * t_s + 0.13 + 0.25 * line;
-  const double el = (c.elevation_min_deg +
-                     (c.elevation_max_deg - c.elevation_min_deg) * triangle(el_cycles)) * kDeg;
+  const double el =
+      (c.elevation_min_deg + (c.elevation_max_deg - c.elevation_min_deg) * triangle(el_cycles)) *
+      kDeg;
   const double ce = std::cos(el);
   return {ce * std::cos(az), ce * std::sin(az), std::sin(el)};
 }

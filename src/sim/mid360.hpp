@@ -28,7 +28,7 @@ struct Mid360Config {
   double max_range_m = 40.0;         ///< at ≥ 10 % reflectivity
   double max_range_bright_m = 70.0;  ///< at ≥ bright_reflectivity
   double bright_reflectivity = 80.0;
-  double max_incidence_deg = 85.0;   ///< returns beyond this incidence angle are lost
+  double max_incidence_deg = 85.0;  ///< returns beyond this incidence angle are lost
   double range_noise_sigma_m = 0.02;
   /// LiDAR pose in the IMU frame: p_i = R_i_l p_l + t_i_l.
   Eigen::Vector3d t_i_l_m{-0.011, -0.02329, 0.04412};

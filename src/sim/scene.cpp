@@ -18,8 +18,8 @@ Eigen::Matrix3d yaw_matrix(double yaw) {
 }
 
 // Slab test; returns the entry/exit parameters of the line o + t d through [-h, h].
-bool slab(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h, double& t_in,
-          double& t_out, int& axis_in, int& axis_out) {
+bool slab(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+          double& t_in, double& t_out, int& axis_in, int& axis_out) {
   t_in = -kInf;
   t_out = kInf;
   axis_in = axis_out = 0;
@@ -172,8 +172,8 @@ bool intersect(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector
 }
 
 double signed_free_distance(const Primitive& p, const Eigen::Vector3d& x) {
-  double inside_depth;   // > 0: distance to the surface from inside the solid volume
-  double outside_dist;   // > 0: distance to the surface from outside
+  double inside_depth;  // > 0: distance to the surface from inside the solid volume
+  double outside_dist;  // > 0: distance to the surface from outside
   if (p.kind == Primitive::Kind::kBox) {
     const Eigen::Vector3d q = (p.R_w_p.transpose() * (x - p.center_w)).cwiseAbs();
     const Eigen::Vector3d e = q - p.half_extent_m;
@@ -297,6 +297,8 @@ double Scene::clearance(const Eigen::Vector3d& p_w) const {
   return best;
 }
 
-Aabb Scene::bounds() const { return nodes_.empty() ? Aabb{} : nodes_[0].box; }
+Aabb Scene::bounds() const {
+  return nodes_.empty() ? Aabb{} : nodes_[0].box;
+}
 
 }  // namespace frlio::sim

@@ -18,10 +18,11 @@ struct Primitive {
   /// Box: columns are the box axes in the world. Cylinder: column 2 is the axis.
   Eigen::Matrix3d R_w_p = Eigen::Matrix3d::Identity();
   Eigen::Vector3d half_extent_m = Eigen::Vector3d::Ones();  ///< box half sizes along its axes
-  double radius_m = 0.0;       ///< cylinder radius
-  double half_length_m = 0.0;  ///< cylinder half length along its axis
-  bool interior = false;       ///< box seen from inside (walls, floor, ceiling of a hall)
-  double reflectivity = 50.0;  ///< Livox scale: 0-150 diffuse reflectivity %, 151-255 retro-reflector
+  double radius_m = 0.0;                                    ///< cylinder radius
+  double half_length_m = 0.0;                               ///< cylinder half length along its axis
+  bool interior = false;  ///< box seen from inside (walls, floor, ceiling of a hall)
+  double reflectivity =
+      50.0;  ///< Livox scale: 0-150 diffuse reflectivity %, 151-255 retro-reflector
   std::string label;
 
   static Primitive box(const Eigen::Vector3d& center_w, const Eigen::Vector3d& size_m,
@@ -38,8 +39,8 @@ struct Primitive {
 /// First surface a ray meets.
 struct RayHit {
   bool hit = false;
-  double range_m = 0.0;                                  ///< distance along the unit direction
-  Eigen::Vector3d normal_w = Eigen::Vector3d::Zero();    ///< unit, facing the ray origin
+  double range_m = 0.0;                                ///< distance along the unit direction
+  Eigen::Vector3d normal_w = Eigen::Vector3d::Zero();  ///< unit, facing the ray origin
   int primitive = -1;
   double reflectivity = 0.0;
 };

@@ -1,5 +1,5 @@
-// Scene layouts. World frame: x east-ish along the first hall dimension, y the second, z up; floor at
-// z = 0. Every number here is documented in docs/sim.md.
+// Scene layouts. World frame: x east-ish along the first hall dimension, y the second, z up; floor
+// at z = 0. Every number here is documented in docs/sim.md.
 #include "sim/scenes.hpp"
 
 #include <stdexcept>
@@ -41,7 +41,8 @@ SceneSpec arena() {
     s.push_back(P::box(Vector3d(0, y, 11.6), Vector3d(6.0, 0.2, 0.3), 60, "truss"));
   }
   s.push_back(P::box(Vector3d(-2.95, 0.8, 4.0), Vector3d(0.1, 1.2, 2.0), 50, "panel"));
-  s.push_back(P::oriented_box(Vector3d(-2.9, -1.2, 6.5), Vector3d(0.15, 0.8, 0.8), 0.2, 50, "panel"));
+  s.push_back(
+      P::oriented_box(Vector3d(-2.9, -1.2, 6.5), Vector3d(0.15, 0.8, 0.8), 0.2, 50, "panel"));
   // Mocap cameras: 16 small boxes around the walls at two heights.
   for (int k = 0; k < 16; ++k) {
     const double z = (k % 2 == 0) ? 3.5 : 7.0;
@@ -81,8 +82,8 @@ SceneSpec warehouse() {
       const double x = -13.0 + 3.0 * i + 0.3 * ((i * 7 + pallet) % 5);
       const double level = (i + pallet) % 3 == 0 ? 0.1 : ((i + pallet) % 3 == 1 ? 2.0 : 4.0);
       const double h = 0.6 + 0.2 * ((i + pallet) % 4);
-      s.push_back(P::box(Vector3d(x, y, level + 0.04 + 0.5 * h), Vector3d(1.6, 0.9, h), 25,
-                         "pallet"));
+      s.push_back(
+          P::box(Vector3d(x, y, level + 0.04 + 0.5 * h), Vector3d(1.6, 0.9, h), 25, "pallet"));
     }
     ++pallet;
   }
@@ -101,7 +102,8 @@ SceneSpec warehouse() {
   return {Scene("warehouse", std::move(s)), v};
 }
 
-// 2 (x) x 40 (y) x 3 (z) m corridor: featureless along y, dark end walls beyond the dark-target range.
+// 2 (x) x 40 (y) x 3 (z) m corridor: featureless along y, dark end walls beyond the dark-target
+// range.
 SceneSpec corridor() {
   std::vector<P> s;
   s.push_back(P::room(Vector3d(0, 0, 1.5), Vector3d(2, 40, 3), 40, "corridor"));
@@ -117,7 +119,9 @@ SceneSpec corridor() {
 
 }  // namespace
 
-std::vector<std::string> scene_names() { return {"arena", "warehouse", "corridor"}; }
+std::vector<std::string> scene_names() {
+  return {"arena", "warehouse", "corridor"};
+}
 
 SceneSpec make_scene(const std::string& name) {
   if (name == "arena") return arena();

@@ -1,4 +1,5 @@
-// The simulator's built-in scenes (arena, warehouse, corridor) and the volume each allows flying in.
+// The simulator's built-in scenes (arena, warehouse, corridor) and the volume each allows flying
+// in.
 #pragma once
 
 #include <string>

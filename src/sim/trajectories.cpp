@@ -50,7 +50,8 @@ struct Builder {
   std::array<Profile, 3> pos;
   Profile yaw;
 
-  Builder(const FlightVolume& volume) : v(volume), swap_xy(volume.half_extent_m.y() > volume.half_extent_m.x()) {
+  Builder(const FlightVolume& volume)
+      : v(volume), swap_xy(volume.half_extent_m.y() > volume.half_extent_m.x()) {
     for (int k = 0; k < 3; ++k) pos[k].terms.push_back(constant(v.center_w[k]));
     if (swap_xy) yaw.terms.push_back(constant(kPi / 2));  // face along the long axis
   }

@@ -82,8 +82,8 @@ Jet Profile::eval(double t_s, int max_order) const {
         const double a = term.amp;
         w_jet = {a * s, a * c * p1, a * (-s * p1 * p1 + c * p2),
                  a * (-c * p1 * p1 * p1 - 3 * s * p1 * p2 + c * p3),
-                 a * (s * p1 * p1 * p1 * p1 - 6 * c * p1 * p1 * p2 - 3 * s * p2 * p2 - 4 * s * p1 * p3 +
-                      c * p4)};
+                 a * (s * p1 * p1 * p1 * p1 - 6 * c * p1 * p1 * p2 - 3 * s * p2 * p2 -
+                      4 * s * p1 * p3 + c * p4)};
       } else {
         const double th = term.omega_rad_s * (t_s - term.t_ref_s) + term.phase_rad;
         const double s = std::sin(th), c = std::cos(th);

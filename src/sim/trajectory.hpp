@@ -16,11 +16,11 @@ inline constexpr double kGravity_m_s2 = 9.80665;
 
 /// Ground truth of the IMU (body) frame at one instant. World frame w (z up), body frame i.
 struct TruthState {
-  double t_s = 0.0;                                   ///< seconds since flight start
-  Eigen::Vector3d p_w_i = Eigen::Vector3d::Zero();    ///< position, m
-  Eigen::Vector3d v_w = Eigen::Vector3d::Zero();      ///< world velocity, m/s
-  Eigen::Vector3d a_w = Eigen::Vector3d::Zero();      ///< world acceleration, m/s²
-  Eigen::Vector3d jerk_w = Eigen::Vector3d::Zero();   ///< m/s³
+  double t_s = 0.0;                                  ///< seconds since flight start
+  Eigen::Vector3d p_w_i = Eigen::Vector3d::Zero();   ///< position, m
+  Eigen::Vector3d v_w = Eigen::Vector3d::Zero();     ///< world velocity, m/s
+  Eigen::Vector3d a_w = Eigen::Vector3d::Zero();     ///< world acceleration, m/s²
+  Eigen::Vector3d jerk_w = Eigen::Vector3d::Zero();  ///< m/s³
   Eigen::Matrix3d R_w_i = Eigen::Matrix3d::Identity();
   Eigen::Vector3d v_i = Eigen::Vector3d::Zero();      ///< body velocity R_w_iᵀ v_w, m/s
   Eigen::Vector3d omega_i = Eigen::Vector3d::Zero();  ///< body angular rate, rad/s

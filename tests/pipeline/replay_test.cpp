@@ -39,6 +39,9 @@ sim::SimulatedFlight fly(const std::string& trajectory, double duration_s, uint6
   c.trajectory = trajectory;
   c.duration_s = duration_s;
   c.seed = seed;
+  // Rotor vibration runs through the sim's static phase; the default init (mid360.yaml: acc std
+  // ratio 0.05) rightly calls that motion, so these pipeline tests fly without it.
+  c.imu.vibration = false;
   return sim::simulate(c);
 }
 

@@ -104,7 +104,9 @@ TEST(Runtime, ImuRateOutputsEverySampleAfterInitWithMonotonicStamps) {
   det.finish();
   const RunReport r = det.report();
   EXPECT_EQ(r.missed, 0u);
-  ASSERT_GT(rec.odometry.size(), 1000u);
+  std::string statuses;
+  for (auto st : rec.scan_status) statuses += std::string(core::to_string(st)) + " ";
+  ASSERT_GT(rec.odometry.size(), 1000u) << "scan statuses: " << statuses;
   for (std::size_t k = 1; k < rec.odometry.size(); ++k) {
     ASSERT_GT(rec.odometry[k].t_ns, rec.odometry[k - 1].t_ns);
     ASSERT_TRUE(rec.odometry[k].p_w_i.allFinite() && rec.odometry[k].v_i.allFinite());

@@ -148,7 +148,8 @@ TEST(SimFlight, DuplicatesAndReorders) {
   EXPECT_EQ(stamps.size(), 800u);
   EXPECT_EQ(f.imu.size(), 800u + dups);
   int lidar_swaps = 0;
-  for (size_t k = 1; k < f.lidar.size(); ++k) lidar_swaps += f.lidar[k].stamp_ns < f.lidar[k - 1].stamp_ns;
+  for (size_t k = 1; k < f.lidar.size(); ++k)
+    lidar_swaps += f.lidar[k].stamp_ns < f.lidar[k - 1].stamp_ns;
   EXPECT_GT(lidar_swaps, 3);
 }
 

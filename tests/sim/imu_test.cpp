@@ -4,8 +4,8 @@
 #include <complex>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "sim/imu_model.hpp"
 #include "sim/scenes.hpp"
@@ -72,7 +72,8 @@ TEST(SimImu, IdealImuDeadReckoningReproducesGroundTruthOverTenSecondsOfFigure8) 
   }
   const TruthState x1 = tr.state(k1 * 0.005);
   EXPECT_LT((p - x1.p_w_i).norm(), 0.005);
-  const double angle_deg = Eigen::AngleAxisd(q.toRotationMatrix().transpose() * x1.R_w_i).angle() * 180 / M_PI;
+  const double angle_deg =
+      Eigen::AngleAxisd(q.toRotationMatrix().transpose() * x1.R_w_i).angle() * 180 / M_PI;
   EXPECT_LT(angle_deg, 0.05);
   // Much better than required in fact; record it for docs/sim.md.
   RecordProperty("position_error_m", std::to_string((p - x1.p_w_i).norm()));
@@ -123,8 +124,10 @@ TEST(SimImu, UnitsAndWhiteNoiseMatchTheDensities) {
     vg += (x.gyro_rad_s - mg).squaredNorm() / (3 * (n - 1));
   }
   EXPECT_NEAR(ma.z(), kGravity_m_s2 + imu.acc_bias().z(), 0.01);  // m/s² by option
-  EXPECT_NEAR(std::sqrt(va), c.acc_noise_density * std::sqrt(c.rate_hz), 0.1 * c.acc_noise_density * std::sqrt(c.rate_hz));
-  EXPECT_NEAR(std::sqrt(vg), c.gyro_noise_density * std::sqrt(c.rate_hz), 0.1 * c.gyro_noise_density * std::sqrt(c.rate_hz));
+  EXPECT_NEAR(std::sqrt(va), c.acc_noise_density * std::sqrt(c.rate_hz),
+              0.1 * c.acc_noise_density * std::sqrt(c.rate_hz));
+  EXPECT_NEAR(std::sqrt(vg), c.gyro_noise_density * std::sqrt(c.rate_hz),
+              0.1 * c.gyro_noise_density * std::sqrt(c.rate_hz));
   // Turn-on bias is drawn per seed and shows in the gyro mean at rest.
   EXPECT_NEAR(mg.x(), imu.gyro_bias().x(), 5e-4);
   EXPECT_GT(imu.gyro_bias().norm(), 0.0);
@@ -201,7 +204,8 @@ TEST(SimImu, SaturationJitterAndOrder) {
     const core::ImuSample a = sat_a.sample(k), g = sat_g.sample(k);
     max_acc = std::max(max_acc, a.acc_raw.cwiseAbs().maxCoeff());
     max_gyro = std::max(max_gyro, g.gyro_rad_s.cwiseAbs().maxCoeff());
-    max_true_acc = std::max(max_true_acc, agg.state(k * 0.005).specific_force_i().cwiseAbs().maxCoeff());
+    max_true_acc =
+        std::max(max_true_acc, agg.state(k * 0.005).specific_force_i().cwiseAbs().maxCoeff());
     max_true_gyro = std::max(max_true_gyro, yaw.state(k * 0.005).omega_i.cwiseAbs().maxCoeff());
   }
   EXPECT_GT(max_true_acc, 10.5);

@@ -79,7 +79,8 @@ TEST(SimLidar, PacketsTileTimeAndPointTimesAreMonotonic) {
 
 // Fraction of 1° x 1° azimuth/elevation cells of the FoV hit by the pattern in `seconds`.
 double coverage(const Mid360Config& c, double seconds, double t0_s = 0.0, double cell_deg = 1.0) {
-  const int el_cells = static_cast<int>(std::lround((c.elevation_max_deg - c.elevation_min_deg) / cell_deg));
+  const int el_cells =
+      static_cast<int>(std::lround((c.elevation_max_deg - c.elevation_min_deg) / cell_deg));
   const int az_cells = static_cast<int>(std::lround(360 / cell_deg));
   std::vector<char> hit(az_cells * el_cells, 0);
   const int64_t s0 = static_cast<int64_t>(t0_s * c.points_per_second);
@@ -104,13 +105,15 @@ TEST(SimLidar, PatternCoversTheFovNonRepetitively) {
   const double f01 = coverage(c, 0.1, 0, 0.25), f1 = coverage(c, 1.0, 0, 0.25);
   RecordProperty("coverage_0_1s", std::to_string(c01));
   RecordProperty("coverage_1s", std::to_string(c1));
-  std::printf("coverage of 1 deg cells: 0.1 s %.4f, 1 s %.4f (from t = 7.3 s: %.4f); "
-              "0.25 deg cells: 0.1 s %.4f, 1 s %.4f\n", c01, c1, c1b, f01, f1);
+  std::printf(
+      "coverage of 1 deg cells: 0.1 s %.4f, 1 s %.4f (from t = 7.3 s: %.4f); "
+      "0.25 deg cells: 0.1 s %.4f, 1 s %.4f\n",
+      c01, c1, c1b, f01, f1);
   // Measured (docs/sim.md): 1° cells 0.633 after 0.1 s, 1.000 after 1 s; 0.25° cells 0.079 / 0.55.
   EXPECT_GT(c1, 0.995);
-  EXPECT_LT(c01, 0.7);       // a single 10 Hz scan is sparse ...
-  EXPECT_GT(c1b, 0.995);     // ... and the pattern keeps filling in, wherever it starts
-  EXPECT_GT(f1, 5 * f01);    // fine cells keep filling: nothing repeats within 1 s
+  EXPECT_LT(c01, 0.7);     // a single 10 Hz scan is sparse ...
+  EXPECT_GT(c1b, 0.995);   // ... and the pattern keeps filling in, wherever it starts
+  EXPECT_GT(f1, 5 * f01);  // fine cells keep filling: nothing repeats within 1 s
   // Directions stay inside the FoV and lines cycle 0..3.
   for (int64_t s = 0; s < 20000; ++s) {
     uint8_t line;

@@ -3,9 +3,9 @@
 #include <unistd.h>
 
 #include <cstring>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("frlio_sim_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("frlio_sim_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p.string();
 }
@@ -47,7 +48,8 @@ void check_bag(io::BagFormat format, bool point_cloud2) {
   ASSERT_NE(reader, nullptr);
   std::map<std::string, std::string> types;
   for (const auto& t : reader->topics()) types[t.name] = t.type;
-  EXPECT_EQ(types["/livox/lidar"], point_cloud2 ? "sensor_msgs/msg/PointCloud2" : "livox_ros_driver2/msg/CustomMsg");
+  EXPECT_EQ(types["/livox/lidar"],
+            point_cloud2 ? "sensor_msgs/msg/PointCloud2" : "livox_ros_driver2/msg/CustomMsg");
   EXPECT_EQ(types["/livox/imu"], "sensor_msgs/msg/Imu");
   EXPECT_EQ(types["/mocap/pose"], "geometry_msgs/msg/PoseStamped");
   io::BagMessageView v;
@@ -127,8 +129,12 @@ void check_bag(io::BagFormat format, bool point_cloud2) {
   fs::remove_all(o.out_dir);
 }
 
-TEST(SimOutput, McapBagWithCustomMsgReadsBack) { check_bag(io::BagFormat::kMcap, false); }
-TEST(SimOutput, Sqlite3BagWithPointCloud2ReadsBack) { check_bag(io::BagFormat::kSqlite3, true); }
+TEST(SimOutput, McapBagWithCustomMsgReadsBack) {
+  check_bag(io::BagFormat::kMcap, false);
+}
+TEST(SimOutput, Sqlite3BagWithPointCloud2ReadsBack) {
+  check_bag(io::BagFormat::kSqlite3, true);
+}
 
 TEST(SimOutput, CustomMsgConversionByHand) {
   core::LidarPacket p;

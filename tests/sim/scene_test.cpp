@@ -65,9 +65,9 @@ TEST(SimScene, BvhMatchesBruteForceAndHitsAreOnSurfaces) {
     RandomStream rng(7, "bvh");
     int hits = 0;
     for (int i = 0; i < 3000; ++i) {
-      const Vector3d o = spec.volume.center_w + Vector3d(rng.uniform() - 0.5, rng.uniform() - 0.5,
-                                                         rng.uniform() - 0.5)
-                                                    .cwiseProduct(spec.volume.half_extent_m);
+      const Vector3d o = spec.volume.center_w +
+                         Vector3d(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5)
+                             .cwiseProduct(spec.volume.half_extent_m);
       const Vector3d d = Vector3d(rng.gaussian(), rng.gaussian(), rng.gaussian()).normalized();
       double best = 1e300;
       for (const auto& p : spec.scene.primitives()) {
@@ -88,7 +88,9 @@ TEST(SimScene, BvhMatchesBruteForceAndHitsAreOnSurfaces) {
   }
 }
 
-TEST(SimScene, UnknownSceneThrows) { EXPECT_THROW(make_scene("moon"), std::invalid_argument); }
+TEST(SimScene, UnknownSceneThrows) {
+  EXPECT_THROW(make_scene("moon"), std::invalid_argument);
+}
 
 }  // namespace
 }  // namespace frlio::sim

@@ -2,8 +2,8 @@
 // speed/tilt/yaw rate, and clearance inside every scene.
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "sim/scenes.hpp"
 #include "sim/trajectories.hpp"
@@ -103,7 +103,8 @@ TEST_P(EveryTrajectory, StartsTrulyStaticForTwoSeconds) {
   }
   // ... and then it moves.
   double max_speed = 0;
-  for (double t = tr.static_until_s(); t < 30; t += 0.1) max_speed = std::max(max_speed, tr.state(t).v_w.norm());
+  for (double t = tr.static_until_s(); t < 30; t += 0.1)
+    max_speed = std::max(max_speed, tr.state(t).v_w.norm());
   EXPECT_GT(max_speed, 0.05);
 }
 

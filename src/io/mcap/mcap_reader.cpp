@@ -497,7 +497,7 @@ struct McapReader::Impl {
         out.index_offsets.push_back(index_at);
       }
     }
-    const uint64_t index_length = c.u64();
+    c.skip(8);  // message_index_length: not needed, the map locates each MessageIndex
     if (!c.ok() || !m.ok()) {
       issue(at, "ChunkIndex record malformed");
       return false;
@@ -508,8 +508,9 @@ struct McapReader::Impl {
                     ", length " + std::to_string(out.length) + ")");
       return false;
     }
-    // With MessageIndex records the map lists every channel; without them it is empty.
-    out.channels_known = !out.channels.empty() || index_length > 0;
+    // With MessageIndex records the map lists every channel; without them it is empty and the
+    // chunk is decoded at open to learn its channels (an empty map says nothing).
+    out.channels_known = !out.channels.empty();
     return true;
   }
 

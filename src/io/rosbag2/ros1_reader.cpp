@@ -1,7 +1,15 @@
 // ROS 1 bag reader on librosbag-storage (Debian), with every exception caught at this edge.
 #include "io/rosbag2/ros1_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <functional>
 #include <map>
+#include <span>
 
 #ifdef FRLIO_HAVE_ROSBAG
 #include <ros/serialization.h>
@@ -29,6 +37,67 @@ ros::Time from_ns(int64_t ns) {
 }
 
 }  // namespace
+
+/// librosbag trusts record header field lengths (ros::Header::parse reads past the header on a
+/// crafted length: found by fuzz_io_bag_open under ASan). Before handing a file to it, walk the
+/// record structure ourselves: every top-level record, and the records inside uncompressed
+/// chunks. Returns an empty string when the layout is sound, else the problem with its offset.
+/// (bz2/lz4 chunk contents are integrity-checked by the decompressors, not walked here.)
+std::string validate_layout(std::span<const uint8_t> b) {
+  const std::string magic = "#ROSBAG V2.0\n";
+  if (b.size() < magic.size() || std::memcmp(b.data(), magic.data(), magic.size()) != 0) {
+    return "only ROS 1 bag format 2.0 is supported";
+  }
+  auto u32 = [&b](size_t at) {
+    return uint32_t{b[at]} | (uint32_t{b[at + 1]} << 8) | (uint32_t{b[at + 2]} << 16) |
+           (uint32_t{b[at + 3]} << 24);
+  };
+  // Walks records in [begin, end); `depth` 0 = file level (recurses once into "none" chunks).
+  std::function<std::string(size_t, size_t, int)> walk = [&](size_t pos, size_t end,
+                                                             int depth) -> std::string {
+    while (pos < end) {
+      if (end - pos < 4) return "record header length cut at byte " + std::to_string(pos);
+      const size_t header_len = u32(pos);
+      const size_t header_at = pos + 4;
+      if (header_len > end - header_at) {
+        return "record header at byte " + std::to_string(pos) + " claims " +
+               std::to_string(header_len) + " bytes beyond the end";
+      }
+      bool none_chunk = false;
+      bool chunk = false;
+      for (size_t f = header_at; f < header_at + header_len;) {
+        if (header_at + header_len - f < 4) return "header field cut at byte " + std::to_string(f);
+        const size_t field_len = u32(f);
+        if (field_len > header_at + header_len - f - 4) {
+          return "header field at byte " + std::to_string(f) + " claims " +
+                 std::to_string(field_len) + " bytes beyond its header";
+        }
+        const std::string field(reinterpret_cast<const char*>(&b[f + 4]), field_len);
+        if (field.find('=') == std::string::npos) {
+          return "header field at byte " + std::to_string(f) + " has no '='";
+        }
+        if (field == std::string("op=\x05", 4)) chunk = true;
+        if (field == "compression=none") none_chunk = true;
+        f += 4 + field_len;
+      }
+      const size_t data_len_at = header_at + header_len;
+      if (end - data_len_at < 4)
+        return "record data length cut at byte " + std::to_string(data_len_at);
+      const size_t data_len = u32(data_len_at);
+      if (data_len > end - data_len_at - 4) {
+        return "record data at byte " + std::to_string(data_len_at) + " claims " +
+               std::to_string(data_len) + " bytes beyond the end";
+      }
+      if (depth == 0 && chunk && none_chunk) {
+        std::string inner = walk(data_len_at + 4, data_len_at + 4 + data_len, 1);
+        if (!inner.empty()) return inner;
+      }
+      pos = data_len_at + 4 + data_len;
+    }
+    return {};
+  };
+  return walk(magic.size(), b.size(), 0);
+}
 
 struct Ros1Reader::Impl {
   rosbag::Bag bag;
@@ -59,6 +128,27 @@ Ros1Reader::~Ros1Reader() {
 std::unique_ptr<Ros1Reader> Ros1Reader::open(const std::string& path) {
   std::unique_ptr<Ros1Reader> reader(new Ros1Reader(path));
   Impl& impl = *reader->impl_;
+  {
+    // Mapped, not loaded: the walk touches only record headers.
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) throw BagError(path + ": cannot open");
+    struct stat st {};
+    std::string problem = "cannot stat";
+    if (::fstat(fd, &st) == 0 && st.st_size > 0) {
+      void* map = ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+      if (map != MAP_FAILED) {
+        problem =
+            validate_layout({static_cast<const uint8_t*>(map), static_cast<size_t>(st.st_size)});
+        ::munmap(map, static_cast<size_t>(st.st_size));
+      } else {
+        problem = "cannot map the file";
+      }
+    } else if (::fstat(fd, &st) == 0) {
+      problem = "empty file";
+    }
+    ::close(fd);
+    if (!problem.empty()) throw BagError(path + ": damaged ROS 1 bag: " + problem);
+  }
   try {
     impl.bag.open(path, rosbag::bagmode::Read);
     rosbag::View all(impl.bag);
