@@ -21,5 +21,7 @@ frlio_add_library(frlio_dds
     subscriber.cpp
     discovery.cpp
     px4_conversion.cpp
-  PUBLIC_DEPS frlio_io_codec frlio_flight
+    echo_format.cpp
+    bag_playback.cpp
+  PUBLIC_DEPS frlio_io_codec frlio_io_bag frlio_flight
   DEPS frlio_dds_idl CycloneDDS::ddsc Eigen3::Eigen)

@@ -127,6 +127,7 @@ std::vector<TrueVelocitySample> load_true_velocity_csv(const std::string& path) 
                                           {"w_b_x", "w_b_y", "w_b_z"},
                                           {"wx", "wy", "wz"},
                                           {"w_bx", "w_by", "w_bz"},
+                                          {"omega_i_x", "omega_i_y", "omega_i_z"},
                                           {"wx_i", "wy_i", "wz_i"},
                                           {"w_i_x", "w_i_y", "w_i_z"}});
   const auto v_w = vector_columns(

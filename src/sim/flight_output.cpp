@@ -283,6 +283,18 @@ FlightOutputSummary write_flight(const FlightConfig& config, const FlightOutputO
   const int64_t gt_period = std::llround(1e9 / options.ground_truth_rate_hz);
   const int64_t end_ns = config.start_time_ns + std::llround(config.duration_s * 1e9);
   int64_t gt_next = config.start_time_ns;
+  // Ground-truth rows at gt_period from the start through the end time inclusive.
+  auto write_truth_before = [&](int64_t limit_ns) {
+    for (; gt_next < limit_ns && gt_next <= end_ns; gt_next += gt_period) {
+      const TruthState s = truth.at(gt_next);
+      gt_pose.write(gt_next, s.p_w_i, s.q_w_i());
+      const double t = static_cast<double>(gt_next / 1'000'000'000) +
+                       static_cast<double>(gt_next % 1'000'000'000) * 1e-9;
+      gt_vel.write_row({t, s.v_i.x(), s.v_i.y(), s.v_i.z(), s.omega_i.x(), s.omega_i.y(),
+                        s.omega_i.z(), s.v_w.x(), s.v_w.y(), s.v_w.z()});
+      ++summary.ground_truth_rows;
+    }
+  };
   SimStep step;
   int64_t n = 0;
   while (gen.next(step)) {
@@ -304,19 +316,11 @@ FlightOutputSummary write_flight(const FlightConfig& config, const FlightOutputO
     }
     // Everything generated later is received after step_start − 2 ms (IMU jitter bound).
     flush_before(step.step_start_ns - 10'000'000);
-    const int64_t step_end = step.step_start_ns + 10'000'000;
-    for (; gt_next < step_end && gt_next <= end_ns; gt_next += gt_period) {
-      const TruthState s = truth.at(gt_next);
-      gt_pose.write(gt_next, s.p_w_i, s.q_w_i());
-      const double t = static_cast<double>(gt_next / 1'000'000'000) +
-                       static_cast<double>(gt_next % 1'000'000'000) * 1e-9;
-      gt_vel.write_row({t, s.v_i.x(), s.v_i.y(), s.v_i.z(), s.omega_i.x(), s.omega_i.y(),
-                        s.omega_i.z(), s.v_w.x(), s.v_w.y(), s.v_w.z()});
-      ++summary.ground_truth_rows;
-    }
+    write_truth_before(step.step_start_ns + 10'000'000);
     if (options.progress && ++n % 100 == 0) options.progress(gen.progress());
   }
   flush_before(INT64_MAX);
+  write_truth_before(INT64_MAX);
   bag->close();
   gt_pose.close();
   gt_vel.close();

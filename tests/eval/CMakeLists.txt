@@ -10,4 +10,5 @@ frlio_add_gtest(frlio_eval_tests
     interval_stats_test.cpp
     dropout_test.cpp
     evaluate_test.cpp
+    inputs_test.cpp
   LIBS frlio_eval frlio_io_files)

@@ -177,6 +177,7 @@ TEST(SimFlight, BadConfigurationsAreRejected) {
 
 TEST(SimFlight, TwentySecondFlightIsFastEnoughForUnitTests) {
   FlightConfig c = short_flight(20.0);
+  c.lidar.points_per_second = 200000;  // full Mid-360 density
   const auto t0 = std::chrono::steady_clock::now();
   const SimulatedFlight f = simulate(c);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -2,6 +2,7 @@
 // force is 1 g, units, noise statistics, vibration aliasing, saturation, jitter.
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -76,8 +77,8 @@ TEST(SimImu, IdealImuDeadReckoningReproducesGroundTruthOverTenSecondsOfFigure8) 
       Eigen::AngleAxisd(q.toRotationMatrix().transpose() * x1.R_w_i).angle() * 180 / M_PI;
   EXPECT_LT(angle_deg, 0.05);
   // Much better than required in fact; record it for docs/sim.md.
-  RecordProperty("position_error_m", std::to_string((p - x1.p_w_i).norm()));
-  RecordProperty("attitude_error_deg", std::to_string(angle_deg));
+  std::printf("dead reckoning over 10 s: position error %.3g m, attitude error %.3g deg\n",
+              (p - x1.p_w_i).norm(), angle_deg);
   // The trajectory actually moved a lot in those 10 s.
   EXPECT_GT((x1.p_w_i - x0.p_w_i).norm() + (x1.v_w - x0.v_w).norm(), 0.5);
 }

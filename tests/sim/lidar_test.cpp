@@ -109,7 +109,7 @@ TEST(SimLidar, PatternCoversTheFovNonRepetitively) {
       "coverage of 1 deg cells: 0.1 s %.4f, 1 s %.4f (from t = 7.3 s: %.4f); "
       "0.25 deg cells: 0.1 s %.4f, 1 s %.4f\n",
       c01, c1, c1b, f01, f1);
-  // Measured (docs/sim.md): 1° cells 0.633 after 0.1 s, 1.000 after 1 s; 0.25° cells 0.079 / 0.55.
+  // Measured (docs/sim.md): 1° cells 0.633 after 0.1 s, 1.000 after 1 s; 0.25° cells 0.058 / 0.456.
   EXPECT_GT(c1, 0.995);
   EXPECT_LT(c01, 0.7);     // a single 10 Hz scan is sparse ...
   EXPECT_GT(c1b, 0.995);   // ... and the pattern keeps filling in, wherever it starts

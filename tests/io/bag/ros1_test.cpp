@@ -218,5 +218,34 @@ TEST(Ros1Bag, TruncatedAndCorruptFilesGiveErrorsNotCrashes) {
   }
 }
 
+TEST(Ros1Bag, HeaderFieldLongerThanItsHeaderIsRefusedBeforeLibrosbag) {
+  if (!Ros1Reader::available()) GTEST_SKIP() << "built without ROS 1";
+  // The shape fuzz_io_bag_open found: a file header record whose second field claims more bytes
+  // than the header holds (librosbag's ros::Header::parse would read past its buffer).
+  std::string bytes = "#ROSBAG V2.0\n";
+  auto put_u32 = [&bytes](uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  };
+  put_u32(4 + 4 + 4 + 6);  // header length
+  put_u32(4);
+  bytes += std::string("op=\x03", 4);
+  put_u32(0x12);  // claims 18 bytes, 6 remain in the header
+  bytes += "index_";
+  put_u32(0);  // data length
+  test::TempDir tmp;
+  const std::string path = tmp / "crafted.bag";
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    open_bag(path);
+    FAIL() << "expected BagError";
+  } catch (const BagError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("header field at byte 25 claims 18 bytes beyond its header"),
+              std::string::npos)
+        << what;
+  }
+}
+
 }  // namespace
 }  // namespace frlio::io::rosbag2

@@ -1,0 +1,75 @@
+// run_flight_replay: wiring of BagSource → runtime → RecordingSink.
+#include "output/flight_replay.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/config/config_yaml.hpp"
+#include "output/recording_sink.hpp"
+#include "pipeline/bag_source.hpp"
+#include "pipeline/config_bridge.hpp"
+#include "runtime/bag_player.hpp"
+#include "runtime/deterministic_runtime.hpp"
+#include "runtime/flight_runtime.hpp"
+
+namespace frlio::output {
+
+runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
+  runtime::RuntimeParams p;
+  p.mode = config.publish.mode == io::PublishMode::kScanRate ? runtime::OutputMode::kScanRate
+                                                              : runtime::OutputMode::kImuRate;
+  p.path_rate_hz = config.publish.path_rate_hz;
+  p.flight.mode = config.flight.propagation == io::PropagationMode::kSingleStep
+                      ? flight::PropagationMode::kSingleStep
+                      : flight::PropagationMode::kIntegrated;
+  p.flight.chain_after_s = config.flight.chain_after_s;
+  p.flight.alpha = config.flight.alpha;
+  p.flight.imu_only_horizon_s = config.flight.imu_only_horizon_s;
+  p.flight.gyr_cov = config.estimator.imu_noise.gyr_cov;
+  p.flight.acc_cov = config.estimator.imu_noise.acc_cov;
+  return p;
+}
+
+runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
+  const io::FrlioConfig& cfg = options.config;
+  const pipeline::PipelineParams pipeline_params = pipeline::pipeline_params(cfg);
+  const runtime::RuntimeParams params = runtime_params(cfg);
+  pipeline::BagSource source(options.bag_path, cfg.common.lid_topic, cfg.common.imu_topic,
+                             pipeline::point_time_policy(cfg.preprocess));
+  RecordingOptions rec_options;
+  rec_options.frames.odom = cfg.publish.odom_frame;
+  rec_options.frames.body = cfg.publish.body_frame;
+  rec_options.record_clouds = options.record_clouds;
+  RecordingSink sink(rec_options);
+
+  runtime::RunReport report;
+  if (options.realtime) {
+    runtime::FlightRuntime rt(pipeline_params, params, sink);
+    rt.start();
+    runtime::play_bag(source, rt, options.rate, options.progress);
+    rt.stop();
+    report = rt.report();
+  } else {
+    runtime::DeterministicRuntime rt(pipeline_params, params, sink);
+    pipeline::SourceMessage msg;
+    int64_t n = 0;
+    while (source.next(msg)) {
+      if (msg.kind == pipeline::SourceMessage::Kind::kImu) {
+        rt.push_imu(msg.imu);
+      } else {
+        rt.push_lidar(msg.lidar);
+      }
+      if (options.progress && (++n % 2000) == 0) options.progress(source.progress());
+    }
+    rt.finish();
+    report = rt.report();
+  }
+  std::filesystem::create_directories(options.out_dir);
+  sink.write(options.out_dir);
+  std::ofstream(options.out_dir + "/run_report.md") << runtime::to_markdown(report);
+  std::ofstream(options.out_dir + "/run_report.json") << runtime::to_json(report);
+  std::ofstream(options.out_dir + "/config.yaml") << io::to_yaml(cfg);
+  return report;
+}
+
+}  // namespace frlio::output
