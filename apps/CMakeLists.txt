@@ -10,7 +10,7 @@ set(_frlio_cmds
   "bag|frlio_io"
   "sim|frlio_sim;frlio_io"
   "eval|frlio_eval;frlio_io"
-  "replay|frlio_pipeline;frlio_runtime;frlio_flight;frlio_core;frlio_core_input;frlio_map;frlio_io;frlio_eval")
+  "replay|frlio_output;frlio_pipeline;frlio_runtime;frlio_flight;frlio_core;frlio_core_input;frlio_map;frlio_io;frlio_eval")
 if(FRLIO_WITH_DDS)
   list(APPEND _frlio_cmds "dds|frlio_dds;frlio_runtime;frlio_flight;frlio_core;frlio_io")
 endif()

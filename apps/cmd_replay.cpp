@@ -1,4 +1,6 @@
-// `frlio replay BAG --out DIR [--config CFG]`: offline, deterministic LIO over a bag.
+// `frlio replay BAG --out DIR [--config CFG]`: offline, deterministic LIO over a bag; with
+// --flight the flight layer (IMU-rate odometry, deterministic anchor latency), with --realtime
+// the threaded runtime fed by a player at the bag's recorded timing.
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "commands.hpp"
 #include "io/config/config_yaml.hpp"
 #include "io/config/default_config.hpp"
+#include "output/flight_replay.hpp"
 #include "pipeline/replay.hpp"
 
 namespace frlio::apps {
@@ -22,6 +25,13 @@ struct ReplayArgs {
   std::string imu_topic;
   bool print_config = false;
   bool quiet = false;
+  bool flight = false;    // through the flight runtime (deterministic)
+  bool realtime = false;  // through the threaded runtime at recorded timing
+  double rate = 1.0;
+  std::string mode;         // imu_rate | scan_rate (overrides publish.mode)
+  std::string propagation;  // single_step | integrated (overrides flight.propagation)
+  double alpha = -1;        // overrides flight.alpha
+  bool no_cloud = false;
 };
 
 /// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
@@ -51,6 +61,33 @@ class ProgressBar {
   int last_decile_ = -1;
 };
 
+int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
+  output::FlightReplayOptions opt;
+  opt.bag_path = args.bag;
+  opt.config = config;
+  opt.out_dir = args.out;
+  opt.realtime = args.realtime;
+  opt.rate = args.rate;
+  opt.record_clouds = !args.no_cloud;
+  auto bar = std::make_shared<ProgressBar>();
+  if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
+  const flight::FlightParams fp = output::runtime_params(config).flight;
+  std::printf("flight layer: %s, %s propagation, alpha %.3f (EMA cutoff %.2f Hz at 200 Hz)\n",
+              config.publish.mode == io::PublishMode::kScanRate ? "scan_rate (baseline)" : "imu_rate",
+              fp.mode == flight::PropagationMode::kSingleStep ? "single_step" : "integrated",
+              fp.alpha, flight::ema_cutoff_hz(fp.alpha, 200.0));
+  const runtime::RunReport report = output::run_flight_replay(opt);
+  if (!args.quiet) bar->done();
+  std::printf("%s", runtime::to_markdown(report).c_str());
+  std::printf("  wrote %s/{odometry.tum, odometry.csv, scans.tum, bag/, run_report.md, run_report.json, config.yaml}\n",
+              args.out.c_str());
+  if (report.pipeline.scans_processed == 0) {
+    std::fprintf(stderr, "frlio replay: error: no scan was processed (check topics and time sync)\n");
+    return 1;
+  }
+  return 0;
+}
+
 int run(const ReplayArgs& args) {
   io::ConfigLoadResult cfg =
       args.config.empty() ? io::load_default_config() : io::load_config_file(args.config);
@@ -66,7 +103,15 @@ int run(const ReplayArgs& args) {
       std::fprintf(stderr, "frlio replay: config error: %s\n", e.c_str());
     return 2;
   }
+  if (!args.mode.empty())
+    cfg.config.publish.mode = args.mode == "scan_rate" ? io::PublishMode::kScanRate : io::PublishMode::kImuRate;
+  if (!args.propagation.empty())
+    cfg.config.flight.propagation = args.propagation == "single_step"
+                                        ? io::PropagationMode::kSingleStep
+                                        : io::PropagationMode::kIntegrated;
+  if (args.alpha > 0) cfg.config.flight.alpha = args.alpha;
   if (args.print_config) std::printf("%s", io::to_yaml(cfg.config).c_str());
+  if (args.flight || args.realtime) return run_flight(args, cfg.config);
 
   pipeline::ReplayOptions opt;
   opt.bag_path = args.bag;
@@ -110,6 +155,19 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
   cmd->add_flag("--print-config", args->print_config,
                 "Print the effective config (YAML) before running");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress bar");
+  cmd->add_flag("--flight", args->flight,
+                "Through the flight layer (IMU-rate odometry; anchors usable after a modelled "
+                "latency, reproducible): writes odometry.tum/.csv, an output bag and a run report");
+  cmd->add_flag("--realtime", args->realtime,
+                "Through the threaded runtime, fed by a player at the bag's recorded timing");
+  cmd->add_option("--rate", args->rate, "Playback speed factor with --realtime")->capture_default_str();
+  cmd->add_option("--mode", args->mode, "Odometry output: imu_rate (flight-ready) or scan_rate (FAST-LIO baseline)")
+      ->check(CLI::IsMember({"imu_rate", "scan_rate"}));
+  cmd->add_option("--propagation", args->propagation, "Flight propagation: integrated or single_step (paper eqs. 1-4)")
+      ->check(CLI::IsMember({"integrated", "single_step"}));
+  cmd->add_option("--alpha", args->alpha, "EMA/SLERP factor (overrides flight.alpha)")
+      ->check(CLI::Range(1e-6, 1.0));
+  cmd->add_flag("--no-cloud", args->no_cloud, "Do not record /cloud_registered in the output bag");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

@@ -69,7 +69,7 @@ struct EstimatorParams {
   ImuNoiseParams imu_noise;
   ExtrinsicParams extrinsic;
   InitParams init;
-  int max_iteration = 3;                 ///< mapping.max_iteration (passes = max_iteration + 1)
+  int max_iteration = 3;  ///< mapping.max_iteration (passes = max_iteration + 1)
   VoxelRepresentative scan_voxel = VoxelRepresentative::kNearestToCentre;
   double filter_size_surf_m = 0.5;       ///< mapping.filter_size_surf (scan voxel)
   double filter_size_map_m = 0.5;        ///< mapping.filter_size_map (map voxel)

@@ -47,14 +47,14 @@ void put(std::vector<uint8_t>& data, size_t offset, T value) {
 
 std::string vec3(const Eigen::Vector3d& v) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(12);
   s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
   return s.str();
 }
 
 std::string mat3(const Eigen::Matrix3d& m) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(12);
   s << "[";
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) s << m(r, c) << (r == 2 && c == 2 ? "" : ", ");

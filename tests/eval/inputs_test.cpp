@@ -64,7 +64,9 @@ TEST_F(InputsTest, MissingColumnsNameTheFileAndColumns) {
     EXPECT_NE(std::string(e.what()).find("bad.csv: no body-velocity columns"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("t, speed"), std::string::npos);
   }
-  EXPECT_THROW(load_estimate({write("x.tum", "1 0 0 0 0 0 0\n")}), std::runtime_error);
+  EstimateSource bad;
+  bad.path = write("x.tum", "1 0 0 0 0 0 0\n");
+  EXPECT_THROW(load_estimate(bad), std::runtime_error);
 }
 
 }  // namespace
