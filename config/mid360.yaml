@@ -38,6 +38,7 @@ init:
   min_samples: 100
   max_gyro_std_rad_s: 0.05         # motion during init is refused and reported
   max_acc_std_ratio: 0.05
+  motion_block_s: 0.1              # spread of 0.1 s means: rotor vibration averages out
   gravity_align: true              # z up, as PX4 expects
   acc_unit: auto                   # auto | g | m/s2 (Livox sends g)
 

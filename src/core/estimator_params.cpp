@@ -34,6 +34,8 @@ std::string EstimatorParams::validate() const {
   if (init.min_samples < 2) return "init.min_samples: must be >= 2";
   if (!finite_positive(init.max_gyro_std_rad_s)) return "init.max_gyro_std_rad_s: must be > 0";
   if (!finite_positive(init.max_acc_std_ratio)) return "init.max_acc_std_ratio: must be > 0";
+  if (!finite_positive(init.motion_block_s) || init.motion_block_s > init.duration_s)
+    return "init.motion_block_s: must be > 0 and at most init.duration_s";
   if (!finite_positive(init.max_gyro_bias_rad_s)) return "init.max_gyro_bias_rad_s: must be > 0";
   if (!finite_positive(init.gravity_m_s2)) return "init.gravity_m_s2: must be > 0";
   if (max_iteration < 0 || max_iteration > 100) return "mapping.max_iteration: must be in [0, 100]";

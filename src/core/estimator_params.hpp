@@ -45,6 +45,9 @@ struct InitParams {
   double max_gyro_std_rad_s = 0.05;  ///< above: "moving during init", refused and reported
   double max_acc_std_ratio = 0.05;   ///< acc std (vector, ≥ norm std) / mean norm above: moving
   double max_gyro_bias_rad_s = 0.1;  ///< |mean gyro| above: rotating, not a bias
+  /// The motion check compares means over blocks of this length, not single samples: rotor
+  /// vibration (100-300 Hz, aliased by 200 Hz sampling) averages out, real motion does not.
+  double motion_block_s = 0.1;
   bool gravity_align = true;         ///< level the world frame (z up), as PX4 expects
   AccelerationUnit acc_unit = AccelerationUnit::kAuto;
   double gravity_m_s2 = 9.80665;  ///< magnitude the S2 gravity is held at

@@ -1,6 +1,7 @@
 // Static IMU initialisation; see imu_init.hpp and docs/estimator.md §Initialisation.
 #include "core/imu_init.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -40,15 +41,30 @@ InitResult static_init(std::span<const ImuSample> samples, const InitParams& par
   const double n = double(samples.size());
   st.mean_gyro_rad_s /= n;
   st.mean_acc_raw /= n;
+  // Spread of block means: a drone on its skids or in hover vibrates at rotor frequencies (and
+  // their aliases), which a sample-wise spread would call motion; block means keep only the
+  // slow changes that real motion makes.
+  const int64_t block_ns = static_cast<int64_t>(std::max(params.motion_block_s, 0.0) * 1e9);
   double gyro_var = 0.0;
   double acc_var = 0.0;
-  for (const ImuSample& s : samples) {
-    gyro_var += (s.gyro_rad_s - st.mean_gyro_rad_s).squaredNorm();
-    acc_var += (s.acc_raw - st.mean_acc_raw).squaredNorm();
+  std::size_t begin = 0;
+  while (begin < samples.size()) {
+    std::size_t end = begin + 1;
+    while (end < samples.size() && samples[end].t_ns - samples[begin].t_ns < block_ns) ++end;
+    Eigen::Vector3d g = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
+    for (std::size_t k = begin; k < end; ++k) {
+      g += samples[k].gyro_rad_s;
+      a += samples[k].acc_raw;
+    }
+    const double m = double(end - begin);
+    gyro_var += (g / m - st.mean_gyro_rad_s).squaredNorm();
+    acc_var += (a / m - st.mean_acc_raw).squaredNorm();
+    ++st.blocks;
+    begin = end;
   }
   const double acc_norm = st.mean_acc_raw.norm();
-  st.gyro_std_rad_s = std::sqrt(gyro_var / n);
-  st.acc_std_ratio = acc_norm > 0.0 ? std::sqrt(acc_var / n) / acc_norm : INFINITY;
+  st.gyro_std_rad_s = std::sqrt(gyro_var / st.blocks);
+  st.acc_std_ratio = acc_norm > 0.0 ? std::sqrt(acc_var / st.blocks) / acc_norm : INFINITY;
 
   // Unit plausibility: a static IMU reads 1 g; accept ±50 % (scale errors are far smaller).
   r.normaliser = AccelNormaliser::from_static_mean(acc_norm, params.acc_unit, params.gravity_m_s2,

@@ -26,8 +26,9 @@ struct InitStatistics {
   double span_s = 0;
   Eigen::Vector3d mean_gyro_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d mean_acc_raw = Eigen::Vector3d::Zero();
-  double gyro_std_rad_s = 0;  ///< sqrt(mean |ω − ω̄|²)
-  double acc_std_ratio = 0;   ///< sqrt(mean |a − ā|²) / |ā|
+  double gyro_std_rad_s = 0;  ///< sqrt(mean |ω_k − ω̄|²) over block means ω_k
+  double acc_std_ratio = 0;   ///< sqrt(mean |a_k − ā|²) / |ā| over block means a_k
+  int blocks = 0;             ///< motion_block_s blocks the statistics were taken over
 };
 
 struct InitResult {

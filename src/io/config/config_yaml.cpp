@@ -268,6 +268,7 @@ void read_init(SectionReader r, FrlioConfig& c) {
   r.get("min_samples", i.min_samples);
   r.get("max_gyro_std_rad_s", i.max_gyro_std_rad_s);
   r.get("max_acc_std_ratio", i.max_acc_std_ratio);
+  r.get("motion_block_s", i.motion_block_s);
   r.get("max_gyro_bias_rad_s", i.max_gyro_bias_rad_s);
   r.get("gravity_align", i.gravity_align);
   r.get_enum("acc_unit", i.acc_unit, EnumNames<core::AccelerationUnit>(kAccUnits), false);
@@ -533,6 +534,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("min_samples", std::to_string(i.min_samples));
   w.kv("max_gyro_std_rad_s", number(i.max_gyro_std_rad_s));
   w.kv("max_acc_std_ratio", number(i.max_acc_std_ratio));
+  w.kv("motion_block_s", number(i.motion_block_s));
   w.kv("max_gyro_bias_rad_s", number(i.max_gyro_bias_rad_s));
   w.kv("gravity_align", boolean(i.gravity_align));
   w.kv("acc_unit", enum_name(EnumNames<core::AccelerationUnit>(kAccUnits), i.acc_unit));
