@@ -93,7 +93,10 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   EXPECT_EQ(r.missed, 0u);
   EXPECT_EQ(r.imu_queue_dropped, 0u);
   EXPECT_EQ(r.mapping_queue_dropped, 0u);
-  EXPECT_GT(r.outputs, 1000u);
+  // Fed as fast as possible, so the first anchor arrives after many samples went by; every
+  // sample from then on is output.
+  EXPECT_GT(r.outputs, 0u);
+  EXPECT_EQ(r.outputs, r.imu_after_first_anchor);
 }
 
 TEST(Runtime, ImuRateOutputsEverySampleAfterInitWithMonotonicStamps) {

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# make demo: the paper's experiments on simulated flights.
+#  1. simulate the 60 s arena figure-eight (vibrating IMU) and the same flight with 1.5 s of LiDAR
+#     removed;
+#  2. replay both through the baseline (scan-rate, FAST-LIO behaviour) and the flight-ready
+#     (IMU-rate) modes — the flight-ready runs in real time through the threaded runtime;
+#  3. evaluate against ground truth and print the comparison beside the paper's numbers.
+set -euo pipefail
+build="${1:-build}"
+frlio="$build/apps/frlio"
+out="results/demo"
+duration="${DEMO_DURATION:-60}"
+dropout_start="${DEMO_DROPOUT_START:-30}"
+rm -rf "$out"
+mkdir -p "$out"
+log() { printf '\n== %s\n' "$*"; }
+
+log "simulating ${duration} s arena figure-eight flights (seed 1)"
+"$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
+  --out "$out/flight" &
+"$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
+  --lidar-dropout "${dropout_start}:1.5" --out "$out/flight_dropout" &
+wait
+
+log "replaying: flight-ready (real time, threaded) and baseline (deterministic)"
+"$frlio" replay "$out/flight" --realtime --quiet --no-cloud --out "$out/ready" > "$out/ready.log" &
+"$frlio" replay "$out/flight_dropout" --realtime --quiet --no-cloud --out "$out/ready_dropout" > "$out/ready_dropout.log" &
+wait
+"$frlio" replay "$out/flight" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline" > "$out/baseline.log"
+"$frlio" replay "$out/flight_dropout" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline_dropout" > "$out/baseline_dropout.log"
+"$frlio" replay "$out/flight" --flight --propagation single_step --quiet --no-cloud --out "$out/single_step" > "$out/single_step.log"
+
+gt="$out/flight/ground_truth_imu.tum"
+gt_vel="$out/flight/ground_truth_velocity.csv"
+[ -f "$gt" ] || gt="$(ls "$out"/flight/*.tum | head -1)"
+[ -f "$gt_vel" ] || gt_vel="$(ls "$out"/flight/*.csv | head -1)"
+
+log "evaluating"
+"$frlio" eval --est "$out/baseline/odometry.tum" --label baseline \
+  --est "$out/ready/odometry.tum" --label flight-ready \
+  --est "$out/single_step/odometry.tum" --label single-step \
+  --est-vel "$out/baseline/odometry.csv" --est-vel "$out/ready/odometry.csv" \
+  --est-vel "$out/single_step/odometry.csv" \
+  --gt "$gt" --gt-vel "$gt_vel" --out "$out/eval" | tee "$out/eval.txt"
+"$frlio" eval --est "$out/baseline_dropout/odometry.tum" --label baseline \
+  --est "$out/ready_dropout/odometry.tum" --label flight-ready \
+  --gt "$gt" --dropout "${dropout_start}:1.5" --out "$out/eval_dropout" | tee "$out/eval_dropout.txt"
+
+log "real-time behaviour of the flight-ready run (threaded runtime)"
+cat "$out/ready/run_report.md"
+
+cat <<'PAPER'
+
+== the paper's numbers (real flight, Jetson Orin NX) for comparison
+| metric | baseline FAST-LIO | paper (flight-ready) |
+|---|---|---|
+| odometry interval mean / σ / p99 | 100.5 ms / 6.4 ms / 107.8 ms | 5.00 ms / 0.90 ms / 6.95 ms |
+| ATE RMSE / median / max | 11.7 / 4.7 / 32.4 cm | 5.2 / 3.8 / 28.3 cm |
+| RPE (1 s) | 4.9 cm | 2.4 cm |
+| body velocity RMSE x, y / z | – (no twist) | 0.05 / 0.10 m/s |
+| v_z peak-to-peak unfiltered → filtered | – | 6.6 → 2.1 m/s |
+| drift across a 1.5 s LiDAR dropout | frozen | 0.49 m |
+PAPER
+log "results in $out (plots in $out/eval and $out/eval_dropout)"
