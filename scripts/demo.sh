@@ -11,6 +11,7 @@ frlio="$build/apps/frlio"
 out="results/demo"
 duration="${DEMO_DURATION:-60}"
 dropout_start="${DEMO_DROPOUT_START:-30}"
+dropout_end="$(awk "BEGIN{print ${dropout_start} + 1.5}")"
 rm -rf "$out"
 mkdir -p "$out"
 log() { printf '\n== %s\n' "$*"; }
@@ -44,7 +45,7 @@ log "evaluating"
   --gt "$gt" --gt-vel "$gt_vel" --out "$out/eval" | tee "$out/eval.txt"
 "$frlio" eval --est "$out/baseline_dropout/odometry.tum" --label baseline \
   --est "$out/ready_dropout/odometry.tum" --label flight-ready \
-  --gt "$gt" --dropout "${dropout_start}:1.5" --out "$out/eval_dropout" | tee "$out/eval_dropout.txt"
+  --gt "$gt" --dropout "${dropout_start}:${dropout_end}" --out "$out/eval_dropout" | tee "$out/eval_dropout.txt"
 
 log "real-time behaviour of the flight-ready run (threaded runtime)"
 cat "$out/ready/run_report.md"

@@ -40,6 +40,7 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   rec_options.frames.odom = cfg.publish.odom_frame;
   rec_options.frames.body = cfg.publish.body_frame;
   rec_options.record_clouds = options.record_clouds;
+  rec_options.wall_times = options.realtime;
   RecordingSink sink(rec_options);
 
   runtime::RunReport report;
