@@ -18,8 +18,15 @@ if ((${#missing[@]})); then
 else
   echo "setup: all ${#wanted[@]} Debian packages present"
 fi
-# npm packages for the MCAP interop test (optional: the test skips itself without them).
+# npm for the MCAP interop test: Debian's package only when no npm is on PATH (an npm that came
+# with a non-Debian node conflicts with it). Optional: the test skips itself without node_modules.
+if ! command -v npm >/dev/null; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm ||
+    echo "setup: npm not installable; the MCAP JS cross-check will be skipped"
+fi
+# npm packages for the MCAP interop test.
 js="$here/../tests/io/mcap_js"
 if [ -f "$js/package.json" ] && [ ! -d "$js/node_modules/@mcap/core" ] && command -v npm >/dev/null; then
-  (cd "$js" && npm install --no-audit --no-fund --silent) || echo "setup: npm install failed; MCAP JS cross-check will be skipped"
+  (cd "$js" && npm ci --no-audit --no-fund --silent 2>/dev/null || npm install --no-audit --no-fund --silent) || echo "setup: npm install failed; MCAP JS cross-check will be skipped"
 fi
