@@ -94,7 +94,8 @@ int run_play(const PlayArgs& a) {
   o.topics = a.topics;
   o.wait_for_subscribers = std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000));
   const dds::PlayReport r = dds::play_bag(participant, *bag, o);
-  if (!r.match_warning.empty()) std::fprintf(stderr, "frlio play: warning: %s\n", r.match_warning.c_str());
+  if (!r.match_warning.empty())
+    std::fprintf(stderr, "frlio play: warning: %s\n", r.match_warning.c_str());
   for (const dds::PlayTopicStats& t : r.topics) {
     if (!t.skipped.empty()) {
       std::printf("  %-40s skipped: %s\n", t.topic.c_str(), t.skipped.c_str());
@@ -143,7 +144,8 @@ struct HzArgs {
 
 int run_hz(const HzArgs& a) {
   dds::Participant participant(a.domain.options());
-  auto sub = subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
+  auto sub =
+      subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
   if (!sub) return 1;
   std::deque<double> intervals_s;
   std::optional<int64_t> last_ns;
@@ -199,7 +201,8 @@ struct EchoArgs {
 
 int run_echo(const EchoArgs& a) {
   dds::Participant participant(a.domain.options());
-  auto sub = subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
+  auto sub =
+      subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
   if (!sub) return 1;
   std::vector<dds::ReceivedSample> batch;
   std::size_t printed = 0, rejected = 0;
@@ -241,7 +244,8 @@ void guarded(CommandStatus& status, const char* what, F&& f) {
 
 void add_dds_commands(CLI::App& app, CommandStatus& status) {
   auto play = std::make_shared<PlayArgs>();
-  CLI::App* p = app.add_subcommand("play", "Publish a bag's topics on DDS at recorded timing (ros2 bag play)");
+  CLI::App* p = app.add_subcommand(
+      "play", "Publish a bag's topics on DDS at recorded timing (ros2 bag play)");
   p->add_option("bag", play->bag, "rosbag2 directory, .db3, .mcap or ROS 1 .bag")->required();
   p->add_option("--rate,-r", play->rate, "speed factor")->check(CLI::PositiveNumber);
   p->add_flag("--loop,-l", play->loop, "start over at the end");

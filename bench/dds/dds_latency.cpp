@@ -35,7 +35,9 @@ msg::Time to_time(int64_t ns) {
   return {static_cast<int32_t>(ns / 1'000'000'000), static_cast<uint32_t>(ns % 1'000'000'000)};
 }
 
-int64_t from_time(const msg::Time& t) { return int64_t(t.sec) * 1'000'000'000 + t.nanosec; }
+int64_t from_time(const msg::Time& t) {
+  return int64_t(t.sec) * 1'000'000'000 + t.nanosec;
+}
 
 struct Case {
   std::string name;
@@ -94,9 +96,10 @@ int run_case(const Case& c) {
     frlio::dds::Subscriber sub(p, c.topic, frlio::io::codec::ros2_type_name<T>());
     std::vector<T> got;
     std::vector<int64_t> unused;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::seconds(15 + c.count / c.rate_hz);
-    while (latency_us.size() < std::size_t(c.count) && std::chrono::steady_clock::now() < deadline) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::seconds(15 + c.count / c.rate_hz);
+    while (latency_us.size() < std::size_t(c.count) &&
+           std::chrono::steady_clock::now() < deadline) {
       if (!sub.wait(100ms)) continue;
       got.clear();
       sub.take(got, &unused);
@@ -114,11 +117,11 @@ int run_case(const Case& c) {
   std::vector<double> s = latency_us;
   std::sort(s.begin(), s.end());
   auto pct = [&](double q) { return s[std::min(s.size() - 1, std::size_t(q * double(s.size())))]; };
-  std::printf("%-28s %4d Hz  received %zu/%d (rejected %llu)  latency us p50 %.0f  p90 %.0f  "
-              "p99 %.0f  max %.0f\n",
-              c.name.c_str(), c.rate_hz, s.size(), c.count,
-              static_cast<unsigned long long>(stats.rejected()), pct(0.5), pct(0.9), pct(0.99),
-              s.back());
+  std::printf(
+      "%-28s %4d Hz  received %zu/%d (rejected %llu)  latency us p50 %.0f  p90 %.0f  "
+      "p99 %.0f  max %.0f\n",
+      c.name.c_str(), c.rate_hz, s.size(), c.count,
+      static_cast<unsigned long long>(stats.rejected()), pct(0.5), pct(0.9), pct(0.99), s.back());
   return s.size() == std::size_t(c.count) ? 0 : 1;
 }
 

@@ -29,12 +29,11 @@ PlayReport play_bag(Participant& participant, io::BagReader& bag, const PlayOpti
   std::vector<std::string> filter;
   for (const io::TopicInfo& t : bag.topics()) {
     PlayTopicStats s{t.name, t.type, "", 0, 0, "", ""};
-    const bool wanted = options.topics.empty() || std::find(options.topics.begin(),
-                                                            options.topics.end(),
-                                                            t.name) != options.topics.end();
+    const bool wanted =
+        options.topics.empty() ||
+        std::find(options.topics.begin(), options.topics.end(), t.name) != options.topics.end();
     const bool ros1 = t.serialization_format == "ros1";
-    const std::string ros_type =
-        ros1 ? io::codec::ros1_to_ros2_type(t.type).value_or("") : t.type;
+    const std::string ros_type = ros1 ? io::codec::ros1_to_ros2_type(t.type).value_or("") : t.type;
     if (!wanted) {
       s.skipped = "not selected";
     } else if (!ros1 && t.serialization_format != "cdr") {
@@ -67,9 +66,8 @@ PlayReport play_bag(Participant& participant, io::BagReader& bag, const PlayOpti
     }
     if (!any) {
       report.match_warning = "no subscriber matched " + played.begin()->first +
-                             (played.size() > 1 ? " or any other played topic" : "") +
-                             " within " + std::to_string(options.wait_for_subscribers.count()) +
-                             " ms";
+                             (played.size() > 1 ? " or any other played topic" : "") + " within " +
+                             std::to_string(options.wait_for_subscribers.count()) + " ms";
     }
     for (auto& [name, p] : played) {
       const EndpointStatus st = p.publisher->status();

@@ -26,8 +26,8 @@ struct PlayOptions {
 
 struct PlayTopicStats {
   std::string topic;
-  std::string bag_type;   ///< as stored in the bag
-  std::string ros_type;   ///< published type ("" when skipped)
+  std::string bag_type;  ///< as stored in the bag
+  std::string ros_type;  ///< published type ("" when skipped)
   uint64_t published = 0;
   uint64_t rejected = 0;  ///< payloads that are not valid CDR / could not be transcoded
   std::string skipped;    ///< why the topic is not played ("" = played)

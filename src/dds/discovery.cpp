@@ -19,7 +19,9 @@ TopicDiscovery::TopicDiscovery(Participant& participant, bool include_own)
   }
 }
 
-TopicDiscovery::~TopicDiscovery() { dds_delete(reader_); }
+TopicDiscovery::~TopicDiscovery() {
+  dds_delete(reader_);
+}
 
 std::vector<DiscoveredTopic> TopicDiscovery::poll() {
   dds_guid_t own{};

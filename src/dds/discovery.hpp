@@ -11,11 +11,11 @@
 namespace frlio::dds {
 
 struct DiscoveredTopic {
-  std::string ros_topic;    ///< "/odom"
-  std::string ros_type;     ///< "nav_msgs/msg/Odometry" ("" if the DDS type is not ROS-shaped)
-  std::string dds_type;     ///< "nav_msgs::msg::dds_::Odometry_"
-  int32_t publishers = 0;   ///< alive writers seen
-  bool reliable = true;     ///< false if any writer is best-effort
+  std::string ros_topic;   ///< "/odom"
+  std::string ros_type;    ///< "nav_msgs/msg/Odometry" ("" if the DDS type is not ROS-shaped)
+  std::string dds_type;    ///< "nav_msgs::msg::dds_::Odometry_"
+  int32_t publishers = 0;  ///< alive writers seen
+  bool reliable = true;    ///< false if any writer is best-effort
 };
 
 /// Watches remote publications. poll() reads the built-in topic; call it repeatedly while

@@ -155,9 +155,9 @@ std::string to_yaml(const T& m, std::size_t max_array_elements) {
 
 EchoResult cdr_to_yaml(std::string_view ros_type, std::span<const uint8_t> cdr,
                        std::size_t max_array_elements) {
-#define FRLIO_DDS_ECHO(Type)                                             \
-  if (ros_type == io::codec::ros2_type_name<io::msg::Type>()) {          \
-    return decode_to_yaml<io::msg::Type>(cdr, max_array_elements);        \
+#define FRLIO_DDS_ECHO(Type)                                       \
+  if (ros_type == io::codec::ros2_type_name<io::msg::Type>()) {    \
+    return decode_to_yaml<io::msg::Type>(cdr, max_array_elements); \
   }
   FRLIO_DDS_ECHO(Imu)
   FRLIO_DDS_ECHO(PointCloud2)

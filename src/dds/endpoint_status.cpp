@@ -27,7 +27,9 @@ EndpointStatus endpoint_status(EndpointKind kind, int32_t entity) {
     dds_offered_incompatible_qos_status_t q{};
     if (dds_get_offered_incompatible_qos_status(entity, &q) == DDS_RETCODE_OK) {
       out.incompatible_qos_total = static_cast<int32_t>(q.total_count);
-      if (q.total_count > 0) out.incompatible_policy = qos_policy_name(static_cast<dds_qos_policy_id_t>(q.last_policy_id));
+      if (q.total_count > 0)
+        out.incompatible_policy =
+            qos_policy_name(static_cast<dds_qos_policy_id_t>(q.last_policy_id));
     }
   } else {
     dds_subscription_matched_status_t m{};
@@ -37,7 +39,9 @@ EndpointStatus endpoint_status(EndpointKind kind, int32_t entity) {
     dds_requested_incompatible_qos_status_t q{};
     if (dds_get_requested_incompatible_qos_status(entity, &q) == DDS_RETCODE_OK) {
       out.incompatible_qos_total = static_cast<int32_t>(q.total_count);
-      if (q.total_count > 0) out.incompatible_policy = qos_policy_name(static_cast<dds_qos_policy_id_t>(q.last_policy_id));
+      if (q.total_count > 0)
+        out.incompatible_policy =
+            qos_policy_name(static_cast<dds_qos_policy_id_t>(q.last_policy_id));
     }
   }
   return out;

@@ -26,7 +26,8 @@ std::string cyclone_config_xml(const ParticipantOptions& options) {
 
 Participant::Participant(const ParticipantOptions& options) : options_(options) {
   const std::string xml = cyclone_config_xml(options);
-  const dds_entity_t domain = dds_create_domain(options.domain_id, xml.empty() ? nullptr : xml.c_str());
+  const dds_entity_t domain =
+      dds_create_domain(options.domain_id, xml.empty() ? nullptr : xml.c_str());
   if (domain > 0) {
     domain_ = domain;
   } else if (domain != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not-met: exists already, share it

@@ -9,9 +9,9 @@
 namespace frlio::dds {
 
 struct ParticipantOptions {
-  uint32_t domain_id = 0;          ///< ROS_DOMAIN_ID
-  std::string network_interface;   ///< e.g. "eth0"; empty = Cyclone's choice
-  bool localhost_only = false;     ///< loopback only, unicast discovery to 127.0.0.1 (interop §2)
+  uint32_t domain_id = 0;         ///< ROS_DOMAIN_ID
+  std::string network_interface;  ///< e.g. "eth0"; empty = Cyclone's choice
+  bool localhost_only = false;    ///< loopback only, unicast discovery to 127.0.0.1 (interop §2)
   int max_auto_participant_index = 32;  ///< participants per host reachable on loopback
 };
 

@@ -53,13 +53,12 @@ PublishResult Publisher::publish_cdr(std::span<const uint8_t> cdr) {
   const bool little = cdr[1] == 1;
   const bool bswap = little != (std::endian::native == std::endian::little);
   uint32_t offset = 0;
-  if (payload_.empty() ||
-      dds_stream_normalize_data(reinterpret_cast<char*>(payload_.data()), &offset,
-                                static_cast<uint32_t>(payload_.size()), bswap,
-                                kXcdr1, desc->m_ops) == nullptr) {
+  if (payload_.empty() || dds_stream_normalize_data(reinterpret_cast<char*>(payload_.data()),
+                                                    &offset, static_cast<uint32_t>(payload_.size()),
+                                                    bswap, kXcdr1, desc->m_ops) == nullptr) {
     ++rejected_;
-    r.error = ros_topic_ + ": sample of " + std::to_string(cdr.size()) +
-              " bytes is not a valid " + ros_type_;
+    r.error = ros_topic_ + ": sample of " + std::to_string(cdr.size()) + " bytes is not a valid " +
+              ros_type_;
     return r;
   }
   sample_.assign((desc->m_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t),
@@ -85,6 +84,8 @@ MatchResult Publisher::wait_for_subscribers(std::chrono::milliseconds timeout,
   return wait_for_match(EndpointKind::kWriter, writer_, ros_topic_, timeout, min_subscribers);
 }
 
-EndpointStatus Publisher::status() const { return endpoint_status(EndpointKind::kWriter, writer_); }
+EndpointStatus Publisher::status() const {
+  return endpoint_status(EndpointKind::kWriter, writer_);
+}
 
 }  // namespace frlio::dds

@@ -66,8 +66,8 @@ class Publisher {
   const void* descriptor_ = nullptr;  ///< dds_topic_descriptor_t of the type
   int32_t topic_ = 0;
   int32_t writer_ = 0;
-  std::vector<uint8_t> scratch_;    ///< encode buffer of publish<T>
-  std::vector<uint8_t> payload_;    ///< normalised copy of the payload
+  std::vector<uint8_t> scratch_;          ///< encode buffer of publish<T>
+  std::vector<uint8_t> payload_;          ///< normalised copy of the payload
   std::vector<std::max_align_t> sample_;  ///< the type's C sample, rebuilt per publish
   uint64_t published_ = 0;
   uint64_t rejected_ = 0;

@@ -39,8 +39,8 @@ VehicleOdometry to_vehicle_odometry(const flight::FlightOutput& output, uint64_t
   VehicleOdometry m;
   m.timestamp = now_us;
   m.timestamp_sample = output.t_ns > 0 ? static_cast<uint64_t>(output.t_ns / 1000) : 0;
-  m.pose_frame =
-      options.world_is_north_aligned ? VehicleOdometry::kPoseFrameNed : VehicleOdometry::kPoseFrameFrd;
+  m.pose_frame = options.world_is_north_aligned ? VehicleOdometry::kPoseFrameNed
+                                                : VehicleOdometry::kPoseFrameFrd;
   m.velocity_frame = VehicleOdometry::kVelocityFrameBodyFrd;
   m.reset_counter = static_cast<uint8_t>(output.reset_counter & 0xffU);
 

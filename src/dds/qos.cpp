@@ -27,18 +27,30 @@ QosPtr make_endpoint_qos(const QosProfile& profile) {
 
 const char* qos_policy_name(dds_qos_policy_id_t id) {
   switch (id) {
-    case DDS_RELIABILITY_QOS_POLICY_ID: return "reliability";
-    case DDS_DURABILITY_QOS_POLICY_ID: return "durability";
-    case DDS_DEADLINE_QOS_POLICY_ID: return "deadline";
-    case DDS_LIVELINESS_QOS_POLICY_ID: return "liveliness";
-    case DDS_OWNERSHIP_QOS_POLICY_ID: return "ownership";
-    case DDS_PRESENTATION_QOS_POLICY_ID: return "presentation";
-    case DDS_DESTINATIONORDER_QOS_POLICY_ID: return "destination_order";
-    case DDS_LATENCYBUDGET_QOS_POLICY_ID: return "latency_budget";
-    case DDS_PARTITION_QOS_POLICY_ID: return "partition";
-    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: return "data_representation";
-    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID: return "type_consistency";
-    default: return "other";
+    case DDS_RELIABILITY_QOS_POLICY_ID:
+      return "reliability";
+    case DDS_DURABILITY_QOS_POLICY_ID:
+      return "durability";
+    case DDS_DEADLINE_QOS_POLICY_ID:
+      return "deadline";
+    case DDS_LIVELINESS_QOS_POLICY_ID:
+      return "liveliness";
+    case DDS_OWNERSHIP_QOS_POLICY_ID:
+      return "ownership";
+    case DDS_PRESENTATION_QOS_POLICY_ID:
+      return "presentation";
+    case DDS_DESTINATIONORDER_QOS_POLICY_ID:
+      return "destination_order";
+    case DDS_LATENCYBUDGET_QOS_POLICY_ID:
+      return "latency_budget";
+    case DDS_PARTITION_QOS_POLICY_ID:
+      return "partition";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID:
+      return "type_consistency";
+    default:
+      return "other";
   }
 }
 

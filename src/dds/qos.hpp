@@ -18,9 +18,13 @@ struct QosProfile {
 };
 
 /// rmw_qos_profile_default: reliable, volatile, keep last 10 (our outputs; default inputs).
-constexpr QosProfile ros_default_qos() { return {}; }
+constexpr QosProfile ros_default_qos() {
+  return {};
+}
 /// rmw_qos_profile_sensor_data: best effort, volatile, keep last 5 (sensor-data inputs).
-constexpr QosProfile sensor_data_qos() { return {Reliability::kBestEffort, Durability::kVolatile, 5}; }
+constexpr QosProfile sensor_data_qos() {
+  return {Reliability::kBestEffort, Durability::kVolatile, 5};
+}
 /// What PX4's uXRCE-DDS readers accept: best effort, volatile (keep last 10).
 constexpr QosProfile px4_output_qos() {
   return {Reliability::kBestEffort, Durability::kVolatile, 10};

@@ -40,10 +40,14 @@ struct FiniteCheck {
 
 const char* to_string(SampleReject reject) {
   switch (reject) {
-    case SampleReject::kNone: return "none";
-    case SampleReject::kDecode: return "decode";
-    case SampleReject::kInconsistent: return "inconsistent";
-    case SampleReject::kNonFinite: return "non_finite";
+    case SampleReject::kNone:
+      return "none";
+    case SampleReject::kDecode:
+      return "decode";
+    case SampleReject::kInconsistent:
+      return "inconsistent";
+    case SampleReject::kNonFinite:
+      return "non_finite";
   }
   return "unknown";
 }
@@ -51,8 +55,8 @@ const char* to_string(SampleReject reject) {
 template <io::codec::CodecMessage T>
 SampleCheck check_finite(const T& m) {
   FiniteCheck c;
-  using io::msg::CustomMsg, io::msg::Imu, io::msg::Odometry, io::msg::PoseStamped,
-      io::msg::Path, io::msg::TFMessage;
+  using io::msg::CustomMsg, io::msg::Imu, io::msg::Odometry, io::msg::PoseStamped, io::msg::Path,
+      io::msg::TFMessage;
   if constexpr (std::is_same_v<T, Imu>) {
     c.quat("orientation", m.orientation);
     c.xyz("angular_velocity", m.angular_velocity);

@@ -80,10 +80,18 @@ std::size_t Subscriber::take_cdr(std::vector<ReceivedSample>& out, std::size_t m
 
 bool Subscriber::count_check(const SampleCheck& check) {
   switch (check.reject) {
-    case SampleReject::kNone: ++stats_.accepted; return true;
-    case SampleReject::kDecode: ++stats_.rejected_decode; break;
-    case SampleReject::kInconsistent: ++stats_.rejected_inconsistent; break;
-    case SampleReject::kNonFinite: ++stats_.rejected_non_finite; break;
+    case SampleReject::kNone:
+      ++stats_.accepted;
+      return true;
+    case SampleReject::kDecode:
+      ++stats_.rejected_decode;
+      break;
+    case SampleReject::kInconsistent:
+      ++stats_.rejected_inconsistent;
+      break;
+    case SampleReject::kNonFinite:
+      ++stats_.rejected_non_finite;
+      break;
   }
   stats_.last_reject = ros_topic_ + ": " + check.detail;
   return false;
@@ -94,6 +102,8 @@ MatchResult Subscriber::wait_for_publishers(std::chrono::milliseconds timeout,
   return wait_for_match(EndpointKind::kReader, reader_, ros_topic_, timeout, min_publishers);
 }
 
-EndpointStatus Subscriber::status() const { return endpoint_status(EndpointKind::kReader, reader_); }
+EndpointStatus Subscriber::status() const {
+  return endpoint_status(EndpointKind::kReader, reader_);
+}
 
 }  // namespace frlio::dds

@@ -19,18 +19,18 @@
 namespace frlio::dds {
 
 struct ReceivedSample {
-  std::vector<uint8_t> cdr;        ///< XCDR1 incl. 4-byte header
-  int64_t source_time_ns = 0;      ///< writer's source timestamp
-  int64_t receive_time_ns = 0;     ///< CLOCK_REALTIME when taken
+  std::vector<uint8_t> cdr;     ///< XCDR1 incl. 4-byte header
+  int64_t source_time_ns = 0;   ///< writer's source timestamp
+  int64_t receive_time_ns = 0;  ///< CLOCK_REALTIME when taken
 };
 
 struct SubscriberStats {
-  uint64_t received = 0;          ///< samples taken from DDS
-  uint64_t accepted = 0;          ///< handed out by take<T>
+  uint64_t received = 0;  ///< samples taken from DDS
+  uint64_t accepted = 0;  ///< handed out by take<T>
   uint64_t rejected_decode = 0;
   uint64_t rejected_inconsistent = 0;
   uint64_t rejected_non_finite = 0;
-  std::string last_reject;        ///< detail of the latest rejected sample
+  std::string last_reject;  ///< detail of the latest rejected sample
   [[nodiscard]] uint64_t rejected() const {
     return rejected_decode + rejected_inconsistent + rejected_non_finite;
   }

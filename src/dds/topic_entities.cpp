@@ -13,8 +13,8 @@ TopicEntity create_ros_topic(dds_entity_t participant, const std::string& ros_to
   }
   const auto dds_name = ros_topic_to_dds(ros_topic);
   if (!dds_name) throw DdsError("dds: '" + ros_topic + "' is not a valid ROS 2 topic name");
-  out.topic = dds_create_topic(participant, out.type->descriptor, dds_name->c_str(), nullptr,
-                               nullptr);
+  out.topic =
+      dds_create_topic(participant, out.type->descriptor, dds_name->c_str(), nullptr, nullptr);
   if (out.topic < 0) {
     throw DdsError("dds: cannot create topic " + ros_topic + " (" + ros_type +
                    "): " + dds_strretcode(out.topic));

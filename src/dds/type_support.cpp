@@ -24,7 +24,9 @@ constexpr std::array kTypes{
 
 }  // namespace
 
-std::span<const TypeSupport> all_type_supports() { return kTypes; }
+std::span<const TypeSupport> all_type_supports() {
+  return kTypes;
+}
 
 const TypeSupport* find_type_support(std::string_view ros_type) {
   for (const TypeSupport& t : kTypes) {

@@ -92,9 +92,13 @@ void expect_round_trip(const std::string& topic, const T& m) {
   EXPECT_EQ(decoded, m);
 }
 
-TEST(DdsPubSub, ImuRoundTripIsByteIdentical) { expect_round_trip("/livox/imu", make_imu(3)); }
+TEST(DdsPubSub, ImuRoundTripIsByteIdentical) {
+  expect_round_trip("/livox/imu", make_imu(3));
+}
 
-TEST(DdsPubSub, OdometryRoundTripIsByteIdentical) { expect_round_trip("/odom", make_odom(7)); }
+TEST(DdsPubSub, OdometryRoundTripIsByteIdentical) {
+  expect_round_trip("/odom", make_odom(7));
+}
 
 TEST(DdsPubSub, VehicleOdometryRoundTripIsByteIdentical) {
   io::msg::VehicleOdometry v;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 namespace frlio::dds {
 namespace {
@@ -53,8 +53,8 @@ TEST(Px4Conversion, AttitudeMapsBodyVectorsConsistently) {
   const Eigen::Quaterniond q_ned_frd(q[0], q[1], q[2], q[3]);
   EXPECT_NEAR(q_ned_frd.norm(), 1.0, 1e-12);
   EXPECT_GE(q[0], 0.0);
-  for (const Eigen::Vector3d& b : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
-                                  Eigen::Vector3d(0.2, -0.7, 1.1)}) {
+  for (const Eigen::Vector3d& b :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0.2, -0.7, 1.1)}) {
     const Eigen::Vector3d w_enu = q_enu_flu * b;
     const Eigen::Vector3d w_ned(w_enu.y(), w_enu.x(), -w_enu.z());
     const Eigen::Vector3d b_frd(b.x(), -b.y(), -b.z());
