@@ -1,6 +1,7 @@
 // Walks messages with the io codec's field lists (io/codec/message_fields.hpp), so the printed
 // names and order are exactly the .msg ones.
 #include "dds/echo_format.hpp"
+#include "dds/topic_types.hpp"
 
 #include <cstdio>
 #include <type_traits>
@@ -159,30 +160,14 @@ EchoResult cdr_to_yaml(std::string_view ros_type, std::span<const uint8_t> cdr,
   if (ros_type == io::codec::ros2_type_name<io::msg::Type>()) {    \
     return decode_to_yaml<io::msg::Type>(cdr, max_array_elements); \
   }
-  FRLIO_DDS_ECHO(Imu)
-  FRLIO_DDS_ECHO(PointCloud2)
-  FRLIO_DDS_ECHO(CustomMsg)
-  FRLIO_DDS_ECHO(Odometry)
-  FRLIO_DDS_ECHO(Path)
-  FRLIO_DDS_ECHO(PoseStamped)
-  FRLIO_DDS_ECHO(TFMessage)
-  FRLIO_DDS_ECHO(DiagnosticArray)
-  FRLIO_DDS_ECHO(VehicleOdometry)
+  FRLIO_DDS_FOR_EACH_TOPIC_TYPE(FRLIO_DDS_ECHO)
 #undef FRLIO_DDS_ECHO
   return {{SampleReject::kDecode, "no decoder for type " + std::string(ros_type)}, ""};
 }
 
 #define FRLIO_DDS_INSTANTIATE(Type) \
   template std::string to_yaml<io::msg::Type>(const io::msg::Type&, std::size_t);
-FRLIO_DDS_INSTANTIATE(Imu)
-FRLIO_DDS_INSTANTIATE(PointCloud2)
-FRLIO_DDS_INSTANTIATE(CustomMsg)
-FRLIO_DDS_INSTANTIATE(Odometry)
-FRLIO_DDS_INSTANTIATE(Path)
-FRLIO_DDS_INSTANTIATE(PoseStamped)
-FRLIO_DDS_INSTANTIATE(TFMessage)
-FRLIO_DDS_INSTANTIATE(DiagnosticArray)
-FRLIO_DDS_INSTANTIATE(VehicleOdometry)
+FRLIO_DDS_FOR_EACH_TOPIC_TYPE(FRLIO_DDS_INSTANTIATE)
 #undef FRLIO_DDS_INSTANTIATE
 
 }  // namespace frlio::dds

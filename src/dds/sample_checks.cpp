@@ -1,4 +1,5 @@
 #include "dds/sample_checks.hpp"
+#include "dds/topic_types.hpp"
 
 #include <cmath>
 
@@ -98,15 +99,7 @@ SampleCheck decode_and_check(std::span<const uint8_t> cdr, T& out) {
 #define FRLIO_DDS_INSTANTIATE(Type)                                       \
   template SampleCheck check_finite<io::msg::Type>(const io::msg::Type&); \
   template SampleCheck decode_and_check<io::msg::Type>(std::span<const uint8_t>, io::msg::Type&);
-FRLIO_DDS_INSTANTIATE(Imu)
-FRLIO_DDS_INSTANTIATE(PointCloud2)
-FRLIO_DDS_INSTANTIATE(CustomMsg)
-FRLIO_DDS_INSTANTIATE(Odometry)
-FRLIO_DDS_INSTANTIATE(Path)
-FRLIO_DDS_INSTANTIATE(PoseStamped)
-FRLIO_DDS_INSTANTIATE(TFMessage)
-FRLIO_DDS_INSTANTIATE(DiagnosticArray)
-FRLIO_DDS_INSTANTIATE(VehicleOdometry)
+FRLIO_DDS_FOR_EACH_TOPIC_TYPE(FRLIO_DDS_INSTANTIATE)
 #undef FRLIO_DDS_INSTANTIATE
 
 }  // namespace frlio::dds
