@@ -88,16 +88,38 @@ TEST(ImuInit, RefusesMotionDuringInit) {
   auto w = static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 5);
   for (auto& s : w) s.gyro_rad_s.z() += 0.5;
   EXPECT_EQ(static_init(w, InitParams{}, {}).outcome, InitOutcome::kMoving);
-  // Shaken: acceleration spread.
+  // Shaken: a 1 Hz sway of 2 m/s² (±5 cm) — slow enough to be handling, not vibration.
+  constexpr double kTwoPi = 6.283185307179586;
   w = static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 6);
-  for (std::size_t i = 0; i < w.size(); ++i) w[i].acc_raw.x() += 2.0 * std::sin(0.3 * double(i));
+  for (std::size_t i = 0; i < w.size(); ++i)
+    w[i].acc_raw.x() += 2.0 * std::sin(kTwoPi * 1.0 * 0.005 * double(i));
   const InitResult r = static_init(w, InitParams{}, {});
   EXPECT_EQ(r.outcome, InitOutcome::kMoving);
   EXPECT_GT(r.stats.acc_std_ratio, InitParams{}.max_acc_std_ratio);
-  // Gyro spread (vibrating rotation with zero mean).
+  // Rocking: a zero-mean 0.8 Hz rotation of 0.3 rad/s.
   w = static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 7);
-  for (std::size_t i = 0; i < w.size(); ++i) w[i].gyro_rad_s.y() += 0.3 * std::sin(0.7 * double(i));
+  for (std::size_t i = 0; i < w.size(); ++i)
+    w[i].gyro_rad_s.y() += 0.3 * std::sin(kTwoPi * 0.8 * 0.005 * double(i));
   EXPECT_EQ(static_init(w, InitParams{}, {}).outcome, InitOutcome::kMoving);
+}
+
+TEST(ImuInit, AcceptsRotorVibrationOnAStillAirframe) {
+  // Rotor harmonics at 150 and 170 Hz sampled at 200 Hz (aliased to 50 and 30 Hz): a sample-wise
+  // spread of 2.1 m/s² and 0.035 rad/s, which 0.1 s block means average out (init.motion_block_s).
+  constexpr double kTwoPi = 6.283185307179586;
+  auto w = static_window(Eigen::Matrix3d::Identity(), 1.0, 240, 11);
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double t = 0.005 * double(i);
+    w[i].acc_raw.z() += 3.0 * std::sin(kTwoPi * 150.0 * t + 0.3);
+    w[i].gyro_rad_s.x() += 0.05 * std::sin(kTwoPi * 170.0 * t + 0.1);
+  }
+  const InitResult r = static_init(w, InitParams{}, {});
+  EXPECT_EQ(r.outcome, InitOutcome::kOk);
+  EXPECT_LT(r.stats.acc_std_ratio, 0.01);
+  // The same window judged sample by sample (blocks of one sample) is refused as motion.
+  InitParams per_sample;
+  per_sample.motion_block_s = 1e-9;
+  EXPECT_EQ(static_init(w, per_sample, {}).outcome, InitOutcome::kMoving);
 }
 
 TEST(ImuInit, NotEnoughDataAndImplausibleAccel) {
