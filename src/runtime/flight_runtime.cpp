@@ -23,7 +23,9 @@ FlightRuntime::FlightRuntime(const pipeline::PipelineParams& pipeline_params,
       propagator_(params.flight, pipeline_params.estimator.imu_noise),
       imu_queue_(params.imu_queue_capacity),
       mapping_queue_(params.mapping_queue_capacity),
-      path_(params.path_rate_hz, params.path_max_poses) {
+      // The path thread's wall-clock tick sets the rate; the builder only refuses poses closer than
+      // half a period, so tick jitter never skips a tick (at the full period it skipped ~40 %).
+      path_(2.0 * params.path_rate_hz, params.path_max_poses) {
   pipeline_->set_scan_observer([this](const pipeline::ScanOutput& scan) { on_scan(scan); });
   imu_to_publish_.reserve(1 << 16);
   publish_interval_.reserve(1 << 16);
