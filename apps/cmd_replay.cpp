@@ -32,6 +32,8 @@ struct ReplayArgs {
   std::string propagation;  // single_step | integrated (overrides flight.propagation)
   double alpha = -1;        // overrides flight.alpha
   bool no_cloud = false;
+  bool imu_fifo = false;
+  int imu_cpu = -1;
 };
 
 /// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
@@ -69,6 +71,8 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   opt.realtime = args.realtime;
   opt.rate = args.rate;
   opt.record_clouds = !args.no_cloud;
+  opt.imu_thread_fifo = args.imu_fifo;
+  opt.imu_thread_cpu = args.imu_cpu;
   auto bar = std::make_shared<ProgressBar>();
   if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
   const flight::FlightParams fp = output::runtime_params(config).flight;
@@ -168,6 +172,9 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
   cmd->add_option("--alpha", args->alpha, "EMA/SLERP factor (overrides flight.alpha)")
       ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--no-cloud", args->no_cloud, "Do not record /cloud_registered in the output bag");
+  cmd->add_flag("--imu-fifo", args->imu_fifo,
+                "With --realtime: run the IMU thread under SCHED_FIFO (root or CAP_SYS_NICE; a refusal is reported)");
+  cmd->add_option("--imu-cpu", args->imu_cpu, "With --realtime: pin the IMU thread to this CPU");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

@@ -24,8 +24,8 @@ log "simulating ${duration} s arena figure-eight flights (seed 1)"
 wait
 
 log "replaying: flight-ready (real time, threaded) and baseline (deterministic)"
-"$frlio" replay "$out/flight" --realtime --quiet --no-cloud --out "$out/ready" > "$out/ready.log" &
-"$frlio" replay "$out/flight_dropout" --realtime --quiet --no-cloud --out "$out/ready_dropout" > "$out/ready_dropout.log" &
+"$frlio" replay "$out/flight" --realtime --imu-fifo --quiet --no-cloud --out "$out/ready" > "$out/ready.log" &
+"$frlio" replay "$out/flight_dropout" --realtime --imu-fifo --quiet --no-cloud --out "$out/ready_dropout" > "$out/ready_dropout.log" &
 wait
 "$frlio" replay "$out/flight" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline" > "$out/baseline.log"
 "$frlio" replay "$out/flight_dropout" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline_dropout" > "$out/baseline_dropout.log"

@@ -18,6 +18,8 @@ struct FlightReplayOptions {
   bool realtime = false;   ///< play at recorded timing into the threaded runtime
   double rate = 1.0;       ///< realtime speed factor
   bool record_clouds = true;
+  bool imu_thread_fifo = false;  ///< realtime: SCHED_FIFO for the IMU thread (needs privileges)
+  int imu_thread_cpu = -1;       ///< realtime: pin the IMU thread to this CPU
   std::function<void(double)> progress;
 };
 
