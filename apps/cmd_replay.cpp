@@ -76,17 +76,21 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   auto bar = std::make_shared<ProgressBar>();
   if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
   const flight::FlightParams fp = output::runtime_params(config).flight;
-  std::printf("flight layer: %s, %s propagation, alpha %.3f (EMA cutoff %.2f Hz at 200 Hz)\n",
-              config.publish.mode == io::PublishMode::kScanRate ? "scan_rate (baseline)" : "imu_rate",
-              fp.mode == flight::PropagationMode::kSingleStep ? "single_step" : "integrated",
-              fp.alpha, flight::ema_cutoff_hz(fp.alpha, 200.0));
+  std::printf(
+      "flight layer: %s, %s propagation, alpha %.3f (EMA cutoff %.2f Hz at 200 Hz)\n",
+      config.publish.mode == io::PublishMode::kScanRate ? "scan_rate (baseline)" : "imu_rate",
+      fp.mode == flight::PropagationMode::kSingleStep ? "single_step" : "integrated", fp.alpha,
+      flight::ema_cutoff_hz(fp.alpha, 200.0));
   const runtime::RunReport report = output::run_flight_replay(opt);
   if (!args.quiet) bar->done();
   std::printf("%s", runtime::to_markdown(report).c_str());
-  std::printf("  wrote %s/{odometry.tum, odometry.csv, scans.tum, bag/, run_report.md, run_report.json, config.yaml}\n",
-              args.out.c_str());
+  std::printf(
+      "  wrote %s/{odometry.tum, odometry.csv, scans.tum, bag/, run_report.md, run_report.json, "
+      "config.yaml}\n",
+      args.out.c_str());
   if (report.pipeline.scans_processed == 0) {
-    std::fprintf(stderr, "frlio replay: error: no scan was processed (check topics and time sync)\n");
+    std::fprintf(stderr,
+                 "frlio replay: error: no scan was processed (check topics and time sync)\n");
     return 1;
   }
   return 0;
@@ -108,7 +112,8 @@ int run(const ReplayArgs& args) {
     return 2;
   }
   if (!args.mode.empty())
-    cfg.config.publish.mode = args.mode == "scan_rate" ? io::PublishMode::kScanRate : io::PublishMode::kImuRate;
+    cfg.config.publish.mode =
+        args.mode == "scan_rate" ? io::PublishMode::kScanRate : io::PublishMode::kImuRate;
   if (!args.propagation.empty())
     cfg.config.flight.propagation = args.propagation == "single_step"
                                         ? io::PropagationMode::kSingleStep
@@ -164,16 +169,20 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
                 "latency, reproducible): writes odometry.tum/.csv, an output bag and a run report");
   cmd->add_flag("--realtime", args->realtime,
                 "Through the threaded runtime, fed by a player at the bag's recorded timing");
-  cmd->add_option("--rate", args->rate, "Playback speed factor with --realtime")->capture_default_str();
-  cmd->add_option("--mode", args->mode, "Odometry output: imu_rate (flight-ready) or scan_rate (FAST-LIO baseline)")
+  cmd->add_option("--rate", args->rate, "Playback speed factor with --realtime")
+      ->capture_default_str();
+  cmd->add_option("--mode", args->mode,
+                  "Odometry output: imu_rate (flight-ready) or scan_rate (FAST-LIO baseline)")
       ->check(CLI::IsMember({"imu_rate", "scan_rate"}));
-  cmd->add_option("--propagation", args->propagation, "Flight propagation: integrated or single_step (paper eqs. 1-4)")
+  cmd->add_option("--propagation", args->propagation,
+                  "Flight propagation: integrated or single_step (paper eqs. 1-4)")
       ->check(CLI::IsMember({"integrated", "single_step"}));
   cmd->add_option("--alpha", args->alpha, "EMA/SLERP factor (overrides flight.alpha)")
       ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--no-cloud", args->no_cloud, "Do not record /cloud_registered in the output bag");
   cmd->add_flag("--imu-fifo", args->imu_fifo,
-                "With --realtime: run the IMU thread under SCHED_FIFO (root or CAP_SYS_NICE; a refusal is reported)");
+                "With --realtime: run the IMU thread under SCHED_FIFO (root or CAP_SYS_NICE; a "
+                "refusal is reported)");
   cmd->add_option("--imu-cpu", args->imu_cpu, "With --realtime: pin the IMU thread to this CPU");
   cmd->callback([args, &status] {
     try {

@@ -10,10 +10,10 @@ struct CommandStatus {
   int exit_code = 0;
 };
 
-void add_bag_commands(CLI::App& app, CommandStatus& status);     // cmd_bag.cpp
-void add_sim_command(CLI::App& app, CommandStatus& status);      // cmd_sim.cpp
-void add_eval_command(CLI::App& app, CommandStatus& status);     // cmd_eval.cpp
-void add_replay_command(CLI::App& app, CommandStatus& status);   // cmd_replay.cpp
-void add_dds_commands(CLI::App& app, CommandStatus& status);     // cmd_dds.cpp (run, play, topic)
+void add_bag_commands(CLI::App& app, CommandStatus& status);    // cmd_bag.cpp
+void add_sim_command(CLI::App& app, CommandStatus& status);     // cmd_sim.cpp
+void add_eval_command(CLI::App& app, CommandStatus& status);    // cmd_eval.cpp
+void add_replay_command(CLI::App& app, CommandStatus& status);  // cmd_replay.cpp
+void add_dds_commands(CLI::App& app, CommandStatus& status);    // cmd_dds.cpp (run, play, topic)
 
 }  // namespace frlio::apps

@@ -23,14 +23,14 @@ struct FlightOutput {
   // Published (filtered) values. Frames: w world (z up), i body = IMU.
   Eigen::Vector3d p_w_i = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_w_i = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d v_i = Eigen::Vector3d::Zero();        ///< body linear velocity, m/s (EMA)
-  Eigen::Vector3d omega_i = Eigen::Vector3d::Zero();    ///< body angular velocity, rad/s (EMA)
+  Eigen::Vector3d v_i = Eigen::Vector3d::Zero();      ///< body linear velocity, m/s (EMA)
+  Eigen::Vector3d omega_i = Eigen::Vector3d::Zero();  ///< body angular velocity, rad/s (EMA)
 
   // Unfiltered values beside the filtered ones.
   Eigen::Vector3d p_w_i_raw = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_w_i_raw = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d v_w_raw = Eigen::Vector3d::Zero();    ///< world velocity, m/s
-  Eigen::Vector3d v_i_raw = Eigen::Vector3d::Zero();    ///< v_i = R_w_iᵀ v_w
+  Eigen::Vector3d v_w_raw = Eigen::Vector3d::Zero();      ///< world velocity, m/s
+  Eigen::Vector3d v_i_raw = Eigen::Vector3d::Zero();      ///< v_i = R_w_iᵀ v_w
   Eigen::Vector3d omega_i_raw = Eigen::Vector3d::Zero();  ///< ω_m − b_g
 
   /// Pose covariance in ROS order (x, y, z, rot_x, rot_y, rot_z), rotation in the world frame.
@@ -39,9 +39,9 @@ struct FlightOutput {
   Eigen::Matrix<double, 6, 6> twist_covariance = Eigen::Matrix<double, 6, 6>::Zero();
 
   Health health = Health::kInvalid;
-  int64_t imu_only_since_ns = 0;   ///< valid when health != kCorrected
-  double correction_age_s = 0.0;   ///< t_ns − time of the last IESKF correction
-  uint32_t reset_counter = 0;      ///< bumped on every discontinuity (re-init, large anchor jump)
+  int64_t imu_only_since_ns = 0;  ///< valid when health != kCorrected
+  double correction_age_s = 0.0;  ///< t_ns − time of the last IESKF correction
+  uint32_t reset_counter = 0;     ///< bumped on every discontinuity (re-init, large anchor jump)
 };
 
 }  // namespace frlio::flight

@@ -9,7 +9,8 @@ namespace frlio::flight {
 
 /// How outputs between anchors are produced.
 enum class PropagationMode {
-  kSingleStep,  ///< the paper's eqs. 1-4: the current sample held over the whole Δt since the anchor
+  kSingleStep,  ///< the paper's eqs. 1-4: the current sample held over the whole Δt since the
+                ///< anchor
   kIntegrated,  ///< every IMU sample since the anchor integrated with the estimator's IMU model
 };
 
@@ -17,7 +18,8 @@ enum class PropagationMode {
 enum class PoseFilterMode {
   kPaper,       ///< q̄ = SLERP(q̄_prev, q, α) as in the paper; position unfiltered
   kPredictive,  ///< predict q̄, p̄ with the filtered rates, then SLERP/lerp toward q, p by α (no lag
-                ///< in steady motion; position and orientation filtered alike, so they stay consistent)
+                ///< in steady motion; position and orientation filtered alike, so they stay
+                ///< consistent)
 };
 
 struct FlightParams {
@@ -44,7 +46,8 @@ struct FlightParams {
     auto fail = [](const std::string& key, const std::string& why) {
       throw std::invalid_argument("flight." + key + ": " + why);
     };
-    if (!(chain_after_s > 0.0) || !std::isfinite(chain_after_s)) fail("chain_after_s", "must be > 0");
+    if (!(chain_after_s > 0.0) || !std::isfinite(chain_after_s))
+      fail("chain_after_s", "must be > 0");
     if (!(alpha > 0.0 && alpha <= 1.0)) fail("alpha", "must be in (0, 1]");
     if (!(corrected_max_age_s > 0.0)) fail("corrected_max_age_s", "must be > 0");
     if (!(imu_only_horizon_s > 0.0)) fail("imu_only_horizon_s", "must be > 0");

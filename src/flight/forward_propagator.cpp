@@ -212,7 +212,8 @@ FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const
   out.omega_i_raw = sample.gyro_rad_s - x.b_g;
 
   // Pose covariance: position, and the right-perturbation attitude error rotated to world.
-  Eigen::Matrix<double, 6, core::kStateDim> J_pose = Eigen::Matrix<double, 6, core::kStateDim>::Zero();
+  Eigen::Matrix<double, 6, core::kStateDim> J_pose =
+      Eigen::Matrix<double, 6, core::kStateDim>::Zero();
   J_pose.block<3, 3>(0, core::kIdxP).setIdentity();
   J_pose.block<3, 3>(3, core::kIdxR) = R;
   out.pose_covariance = J_pose * P * J_pose.transpose();
@@ -233,8 +234,8 @@ FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const
   } else {
     out.imu_only_since_ns =
         last_correction_ns_ + static_cast<int64_t>(params_.corrected_max_age_s * 1e9);
-    out.health = out.correction_age_s > params_.imu_only_horizon_s ? Health::kInvalid
-                                                                   : Health::kImuOnly;
+    out.health =
+        out.correction_age_s > params_.imu_only_horizon_s ? Health::kInvalid : Health::kImuOnly;
   }
   const double dt_s = last_output_ ? (sample.t_ns - last_output_->t_ns) * kNsToS : 0.0;
   filter_.apply(out, dt_s);

@@ -29,8 +29,8 @@ struct PropagatorCounters {
   uint64_t dropped_out_of_order = 0;   ///< stamp not after the previous sample's
   uint64_t dropped_non_finite = 0;     ///< NaN/Inf sample values
   uint64_t anchors_taken = 0;
-  uint64_t anchors_guarded = 0;        ///< older than the current anchor: only biases/gravity taken
-  uint64_t chains = 0;                 ///< anchor replaced by the propagated state
+  uint64_t anchors_guarded = 0;  ///< older than the current anchor: only biases/gravity taken
+  uint64_t chains = 0;           ///< anchor replaced by the propagated state
 };
 
 /// Not thread-safe: the runtime owns one per IMU thread and hands anchors over to it.

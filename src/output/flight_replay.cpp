@@ -17,7 +17,7 @@ namespace frlio::output {
 runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
   runtime::RuntimeParams p;
   p.mode = config.publish.mode == io::PublishMode::kScanRate ? runtime::OutputMode::kScanRate
-                                                              : runtime::OutputMode::kImuRate;
+                                                             : runtime::OutputMode::kImuRate;
   p.path_rate_hz = config.publish.path_rate_hz;
   p.flight.mode = config.flight.propagation == io::PropagationMode::kSingleStep
                       ? flight::PropagationMode::kSingleStep

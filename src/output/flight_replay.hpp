@@ -15,8 +15,8 @@ struct FlightReplayOptions {
   std::string bag_path;
   io::FrlioConfig config;
   std::string out_dir;
-  bool realtime = false;   ///< play at recorded timing into the threaded runtime
-  double rate = 1.0;       ///< realtime speed factor
+  bool realtime = false;  ///< play at recorded timing into the threaded runtime
+  double rate = 1.0;      ///< realtime speed factor
   bool record_clouds = true;
   bool imu_thread_fifo = false;  ///< realtime: SCHED_FIFO for the IMU thread (needs privileges)
   int imu_thread_cpu = -1;       ///< realtime: pin the IMU thread to this CPU

@@ -53,11 +53,44 @@ void RecordingSink::write(const std::string& dir) const {
     tum.close();
   }
   {
-    std::vector<std::string> columns = {"t_ns", "x", "y", "z", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy",
-                       "wz", "vx_raw", "vy_raw", "vz_raw", "wx_raw", "wy_raw", "wz_raw", "vwx_raw",
-                       "vwy_raw", "vwz_raw", "var_x", "var_y", "var_z", "var_rx", "var_ry",
-                       "var_rz", "var_vx", "var_vy", "var_vz", "var_wx", "var_wy", "var_wz",
-                       "health", "correction_age_s", "reset_counter"};
+    std::vector<std::string> columns = {"t_ns",
+                                        "x",
+                                        "y",
+                                        "z",
+                                        "qx",
+                                        "qy",
+                                        "qz",
+                                        "qw",
+                                        "vx",
+                                        "vy",
+                                        "vz",
+                                        "wx",
+                                        "wy",
+                                        "wz",
+                                        "vx_raw",
+                                        "vy_raw",
+                                        "vz_raw",
+                                        "wx_raw",
+                                        "wy_raw",
+                                        "wz_raw",
+                                        "vwx_raw",
+                                        "vwy_raw",
+                                        "vwz_raw",
+                                        "var_x",
+                                        "var_y",
+                                        "var_z",
+                                        "var_rx",
+                                        "var_ry",
+                                        "var_rz",
+                                        "var_vx",
+                                        "var_vy",
+                                        "var_vz",
+                                        "var_wx",
+                                        "var_wy",
+                                        "var_wz",
+                                        "health",
+                                        "correction_age_s",
+                                        "reset_counter"};
     if (options_.wall_times) columns.push_back("recv_t");  // wall time only means something live
     io::CsvWriter csv(dir + "/odometry.csv", columns);
     std::vector<double> row;
@@ -65,14 +98,44 @@ void RecordingSink::write(const std::string& dir) const {
       const auto& o = odometry_[k];
       const auto& pc = o.pose_covariance;
       const auto& tc = o.twist_covariance;
-      row = {static_cast<double>(o.t_ns), o.p_w_i.x(), o.p_w_i.y(), o.p_w_i.z(),
-                     o.q_w_i.x(), o.q_w_i.y(), o.q_w_i.z(), o.q_w_i.w(), o.v_i.x(), o.v_i.y(),
-                     o.v_i.z(), o.omega_i.x(), o.omega_i.y(), o.omega_i.z(), o.v_i_raw.x(),
-                     o.v_i_raw.y(), o.v_i_raw.z(), o.omega_i_raw.x(), o.omega_i_raw.y(),
-                     o.omega_i_raw.z(), o.v_w_raw.x(), o.v_w_raw.y(), o.v_w_raw.z(), pc(0, 0),
-                     pc(1, 1), pc(2, 2), pc(3, 3), pc(4, 4), pc(5, 5), tc(0, 0), tc(1, 1),
-                     tc(2, 2), tc(3, 3), tc(4, 4), tc(5, 5), static_cast<double>(o.health),
-                     o.correction_age_s, static_cast<double>(o.reset_counter)};
+      row = {static_cast<double>(o.t_ns),
+             o.p_w_i.x(),
+             o.p_w_i.y(),
+             o.p_w_i.z(),
+             o.q_w_i.x(),
+             o.q_w_i.y(),
+             o.q_w_i.z(),
+             o.q_w_i.w(),
+             o.v_i.x(),
+             o.v_i.y(),
+             o.v_i.z(),
+             o.omega_i.x(),
+             o.omega_i.y(),
+             o.omega_i.z(),
+             o.v_i_raw.x(),
+             o.v_i_raw.y(),
+             o.v_i_raw.z(),
+             o.omega_i_raw.x(),
+             o.omega_i_raw.y(),
+             o.omega_i_raw.z(),
+             o.v_w_raw.x(),
+             o.v_w_raw.y(),
+             o.v_w_raw.z(),
+             pc(0, 0),
+             pc(1, 1),
+             pc(2, 2),
+             pc(3, 3),
+             pc(4, 4),
+             pc(5, 5),
+             tc(0, 0),
+             tc(1, 1),
+             tc(2, 2),
+             tc(3, 3),
+             tc(4, 4),
+             tc(5, 5),
+             static_cast<double>(o.health),
+             o.correction_age_s,
+             static_cast<double>(o.reset_counter)};
       if (options_.wall_times) row.push_back(odometry_wall_ns_[k] * 1e-9);
       csv.write_row(row);
     }
@@ -111,9 +174,12 @@ void RecordingSink::write(const std::string& dir) const {
   };
   std::vector<Event> events;
   events.reserve(odometry_.size() + paths_.size() + clouds_.size());
-  for (std::size_t k = 0; k < odometry_.size(); ++k) events.push_back({odometry_[k].t_ns, Kind::kOdom, k});
-  for (std::size_t k = 0; k < paths_.size(); ++k) events.push_back({paths_[k].t_ns, Kind::kPath, k});
-  for (std::size_t k = 0; k < clouds_.size(); ++k) events.push_back({clouds_[k].t_ns, Kind::kCloud, k});
+  for (std::size_t k = 0; k < odometry_.size(); ++k)
+    events.push_back({odometry_[k].t_ns, Kind::kOdom, k});
+  for (std::size_t k = 0; k < paths_.size(); ++k)
+    events.push_back({paths_[k].t_ns, Kind::kPath, k});
+  for (std::size_t k = 0; k < clouds_.size(); ++k)
+    events.push_back({clouds_[k].t_ns, Kind::kCloud, k});
   std::stable_sort(events.begin(), events.end(),
                    [](const Event& a, const Event& b) { return a.t_ns < b.t_ns; });
   std::vector<uint8_t> bytes;
@@ -131,9 +197,10 @@ void RecordingSink::write(const std::string& dir) const {
       }
       case Kind::kPath: {
         path_so_far.push_back(paths_[e.index].poses.front());
-        const std::size_t first = path_so_far.size() > kMaxPathPoses ? path_so_far.size() - kMaxPathPoses : 0;
-        io::codec::encode_cdr(
-            to_path(std::span(path_so_far).subspan(first), options_.frames), bytes);
+        const std::size_t first =
+            path_so_far.size() > kMaxPathPoses ? path_so_far.size() - kMaxPathPoses : 0;
+        io::codec::encode_cdr(to_path(std::span(path_so_far).subspan(first), options_.frames),
+                              bytes);
         bag->write("/path", e.t_ns, bytes);
         break;
       }

@@ -15,9 +15,9 @@ namespace frlio::output {
 
 struct RecordingOptions {
   FrameNames frames;
-  bool record_clouds = true;    ///< keep each scan's registered points for /cloud_registered
-  std::size_t cloud_stride = 1; ///< keep every n-th registered point
-  bool wall_times = true;       ///< write the publish wall time (recv_t) of each output to the CSV
+  bool record_clouds = true;     ///< keep each scan's registered points for /cloud_registered
+  std::size_t cloud_stride = 1;  ///< keep every n-th registered point
+  bool wall_times = true;        ///< write the publish wall time (recv_t) of each output to the CSV
 };
 
 class RecordingSink : public runtime::OutputSink {

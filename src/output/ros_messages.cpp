@@ -9,8 +9,12 @@ namespace {
 io::msg::Header header(int64_t t_ns, const std::string& frame) {
   return io::msg::Header{io::msg::Time::from_ns(t_ns), frame};
 }
-io::msg::Quaternion quaternion(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
-io::msg::Vector3 vector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+io::msg::Quaternion quaternion(const Eigen::Quaterniond& q) {
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+io::msg::Vector3 vector3(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 void copy_row_major(const Eigen::Matrix<double, 6, 6>& m, std::array<double, 36>& out) {
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) out[r * 6 + c] = m(r, c);

@@ -22,10 +22,12 @@ struct FrameNames {
 };
 
 /// Pose (filtered), body twist (filtered), both covariances row-major in ROS order.
-[[nodiscard]] io::msg::Odometry to_odometry(const flight::FlightOutput& out, const FrameNames& frames);
+[[nodiscard]] io::msg::Odometry to_odometry(const flight::FlightOutput& out,
+                                            const FrameNames& frames);
 /// odom → body transform of the same output.
 [[nodiscard]] io::msg::TFMessage to_tf(const flight::FlightOutput& out, const FrameNames& frames);
-[[nodiscard]] io::msg::Path to_path(std::span<const runtime::PathPose> poses, const FrameNames& frames);
+[[nodiscard]] io::msg::Path to_path(std::span<const runtime::PathPose> poses,
+                                    const FrameNames& frames);
 /// World-frame registered points as an x, y, z (float32) cloud stamped t_ns.
 [[nodiscard]] io::msg::PointCloud2 to_cloud(std::span<const Eigen::Vector3f> points_w, int64_t t_ns,
                                             const FrameNames& frames);

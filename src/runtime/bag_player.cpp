@@ -22,8 +22,9 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime, double
       bag_origin_ns = msg.log_time_ns;
       first = false;
     }
-    const auto due = wall_origin + std::chrono::nanoseconds(static_cast<int64_t>(
-                                       static_cast<double>(msg.log_time_ns - bag_origin_ns) / rate));
+    const auto due =
+        wall_origin + std::chrono::nanoseconds(static_cast<int64_t>(
+                          static_cast<double>(msg.log_time_ns - bag_origin_ns) / rate));
     const auto now = std::chrono::steady_clock::now();
     if (due > now) {
       std::this_thread::sleep_until(due);

@@ -35,7 +35,9 @@ void DeterministicRuntime::push_imu(const core::ImuSample& sample) {
   if (auto out = propagator_.on_imu(sample)) publish(*out);
 }
 
-void DeterministicRuntime::push_lidar(const core::LidarPacket& packet) { pipeline_->add_lidar(packet); }
+void DeterministicRuntime::push_lidar(const core::LidarPacket& packet) {
+  pipeline_->add_lidar(packet);
+}
 
 void DeterministicRuntime::finish() {
   pipeline_->finish();
@@ -62,9 +64,9 @@ void DeterministicRuntime::on_scan(const pipeline::ScanOutput& scan) {
                                      ? static_cast<int64_t>(processing_us * 1e3)
                                      : params_.modelled_latency_ns;
       const int64_t ready_ns = std::max(scan.end_ns, newest_imu_ns_) + latency_ns;
-      pending_.push_back(PendingAnchor{
-          ready_ns, AnchorMessage{scan.result.state, scan.result.covariance,
-                                  pipeline_->estimator().accel_normaliser(), 0}});
+      pending_.push_back(
+          PendingAnchor{ready_ns, AnchorMessage{scan.result.state, scan.result.covariance,
+                                                pipeline_->estimator().accel_normaliser(), 0}});
     } else {
       publish(baseline_output(scan));
     }

@@ -1,5 +1,6 @@
 // The same pipeline, propagator and outputs as FlightRuntime, on one thread and reproducible: an
-// anchor becomes usable after a modelled processing latency instead of whenever a thread gets to it.
+// anchor becomes usable after a modelled processing latency instead of whenever a thread gets to
+// it.
 #pragma once
 
 #include <cstdint>

@@ -31,7 +31,9 @@ FlightRuntime::FlightRuntime(const pipeline::PipelineParams& pipeline_params,
   publish_interval_.reserve(1 << 16);
 }
 
-FlightRuntime::~FlightRuntime() { stop(); }
+FlightRuntime::~FlightRuntime() {
+  stop();
+}
 
 void FlightRuntime::start() {
   if (running_.exchange(true)) return;
@@ -127,8 +129,8 @@ void FlightRuntime::mapping_loop() {
 
 void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
   // Mapping thread, inside LioPipeline: hand the anchor over, then the slower sinks.
-  scan_total_.record_ns(static_cast<int64_t>(
-      (scan.preprocess_ms * 1e3 + scan.result.timings.total_us) * 1e3));
+  scan_total_.record_ns(
+      static_cast<int64_t>((scan.preprocess_ms * 1e3 + scan.result.timings.total_us) * 1e3));
   if (scan_has_state(scan)) {
     if (params_.mode == OutputMode::kImuRate) {
       anchors_.publish(AnchorMessage{scan.result.state, scan.result.covariance,

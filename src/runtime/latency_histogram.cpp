@@ -27,7 +27,8 @@ LatencySummary LatencyHistogram::summary() const {
     sum += static_cast<double>(v);
   }
   const double mean = sum / static_cast<double>(sorted.size());
-  for (int64_t v : sorted) sum_sq += (static_cast<double>(v) - mean) * (static_cast<double>(v) - mean);
+  for (int64_t v : sorted)
+    sum_sq += (static_cast<double>(v) - mean) * (static_cast<double>(v) - mean);
   s.mean_us = mean * 1e-3;
   s.stddev_us = std::sqrt(sum_sq / static_cast<double>(sorted.size())) * 1e-3;
   s.p50_us = percentile_us(sorted, 0.50);
@@ -50,9 +51,10 @@ std::vector<uint64_t> LatencyHistogram::bins(double bin_us, double max_us) const
 
 std::string to_string(const LatencySummary& s) {
   char buf[200];
-  std::snprintf(buf, sizeof(buf), "n=%llu mean=%.1fus sd=%.1fus p50=%.1fus p99=%.1fus p99.9=%.1fus max=%.1fus",
-                static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us, s.p99_us,
-                s.p999_us, s.max_us);
+  std::snprintf(buf, sizeof(buf),
+                "n=%llu mean=%.1fus sd=%.1fus p50=%.1fus p99=%.1fus p99.9=%.1fus max=%.1fus",
+                static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us,
+                s.p99_us, s.p999_us, s.max_us);
   return buf;
 }
 

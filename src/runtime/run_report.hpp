@@ -12,24 +12,24 @@ namespace frlio::runtime {
 
 struct RunReport {
   bool threaded = false;
-  uint64_t imu_samples = 0;           ///< delivered to the runtime
+  uint64_t imu_samples = 0;             ///< delivered to the runtime
   uint64_t imu_after_first_anchor = 0;  ///< samples that could have produced an output
-  uint64_t outputs = 0;               ///< odometry outputs published
-  uint64_t missed = 0;                ///< imu_after_first_anchor − outputs (IMU-rate mode)
+  uint64_t outputs = 0;                 ///< odometry outputs published
+  uint64_t missed = 0;                  ///< imu_after_first_anchor − outputs (IMU-rate mode)
   uint64_t imu_queue_dropped = 0;
   uint64_t mapping_queue_dropped = 0;
   uint64_t paths_published = 0;
-  LatencySummary imu_to_publish;      ///< IMU arrival → sink returned (threaded runs)
-  LatencySummary publish_interval;    ///< wall time between consecutive publishes
-  LatencySummary anchor_handover;     ///< mapping thread publish → IMU thread take
-  LatencySummary scan_total;          ///< per-scan processing (preprocess + estimator)
+  LatencySummary imu_to_publish;    ///< IMU arrival → sink returned (threaded runs)
+  LatencySummary publish_interval;  ///< wall time between consecutive publishes
+  LatencySummary anchor_handover;   ///< mapping thread publish → IMU thread take
+  LatencySummary scan_total;        ///< per-scan processing (preprocess + estimator)
   flight::PropagatorCounters propagator;
   pipeline::PipelineStats pipeline;
   double wall_s = 0;
   long peak_rss_kb = 0;
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
-  std::string notes;                  ///< e.g. "SCHED_FIFO not permitted"
+  std::string notes;  ///< e.g. "SCHED_FIFO not permitted"
 };
 
 /// Markdown table of the report.

@@ -21,7 +21,7 @@ struct RuntimeParams {
   std::size_t path_max_poses = 36'000;  ///< one hour at 10 Hz; oldest dropped beyond
   std::size_t imu_queue_capacity = 4'000;
   std::size_t mapping_queue_capacity = 20'000;  ///< IMU + LiDAR messages waiting for mapping
-  int imu_thread_cpu = -1;       ///< >= 0: pin the IMU thread to this CPU
+  int imu_thread_cpu = -1;                      ///< >= 0: pin the IMU thread to this CPU
   bool imu_thread_fifo = false;  ///< try SCHED_FIFO for the IMU thread (needs privileges)
   /// Deterministic runtime: an anchor becomes usable this long after max(scan end, the IMU time
   /// that completed the scan) — a modelled processing latency, so results are reproducible.

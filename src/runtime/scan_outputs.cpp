@@ -8,7 +8,8 @@
 namespace frlio::runtime {
 
 bool scan_has_state(const pipeline::ScanOutput& scan) {
-  return core::has_state(scan.result.status) && scan.result.status != core::ScanStatus::kInitialised;
+  return core::has_state(scan.result.status) &&
+         scan.result.status != core::ScanStatus::kInitialised;
 }
 
 flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
@@ -21,7 +22,8 @@ flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
   out.v_w_raw = x.v_w;  // kept for analysis; the published twist stays zero as in FAST-LIO
   const core::StateMatrix& P = scan.result.covariance;
   out.pose_covariance.block<3, 3>(0, 0) = P.block<3, 3>(core::kIdxP, core::kIdxP);
-  out.pose_covariance.block<3, 3>(3, 3) = R * P.block<3, 3>(core::kIdxR, core::kIdxR) * R.transpose();
+  out.pose_covariance.block<3, 3>(3, 3) =
+      R * P.block<3, 3>(core::kIdxR, core::kIdxR) * R.transpose();
   out.pose_covariance.block<3, 3>(0, 3) = P.block<3, 3>(core::kIdxP, core::kIdxR) * R.transpose();
   out.pose_covariance.block<3, 3>(3, 0) = out.pose_covariance.block<3, 3>(0, 3).transpose();
   out.health = flight::Health::kCorrected;

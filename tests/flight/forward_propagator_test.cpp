@@ -21,7 +21,9 @@ core::NavState anchor_at(int64_t t_ns) {
   return x;
 }
 
-core::StateMatrix small_covariance() { return core::StateMatrix::Identity() * 1e-6; }
+core::StateMatrix small_covariance() {
+  return core::StateMatrix::Identity() * 1e-6;
+}
 
 FlightParams params_for(PropagationMode mode) {
   FlightParams p;
@@ -61,7 +63,7 @@ TEST_P(BothModes, ConstantAccelerationGivesHalfATSquared) {
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());
   const Eigen::Vector3d a_w(0.5, -0.2, 0.1);
   const Eigen::Vector3d f = a_w + Eigen::Vector3d(0, 0, kG);  // R = I
-  for (int k = 1; k <= 60; ++k) {  // 0.3 s, below the chaining age
+  for (int k = 1; k <= 60; ++k) {                             // 0.3 s, below the chaining age
     auto out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), f));
     ASSERT_TRUE(out);
     const double t = k * kPeriodNs * 1e-9;
@@ -92,7 +94,8 @@ TEST_P(BothModes, HoverStaysPutAndCovarianceGrows) {
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());
   double prev_var = 0;
   for (int k = 1; k <= 400; ++k) {
-    auto out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+    auto out =
+        prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
     ASSERT_TRUE(out);
     EXPECT_NEAR(out->p_w_i_raw.norm(), 0.0, 1e-9);
     const double var = out->pose_covariance.trace();
@@ -140,7 +143,8 @@ TEST(ForwardPropagator, SingleStepChainsAfterHalfASecond) {
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());
   int64_t last_t = 0;
   for (int k = 1; k <= 300; ++k) {  // 1.5 s of LiDAR silence
-    auto out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+    auto out =
+        prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
     ASSERT_TRUE(out);  // continuous output
     EXPECT_GT(out->t_ns, last_t);
     last_t = out->t_ns;
@@ -184,7 +188,8 @@ TEST(ForwardPropagator, HealthGoesCorrectedImuOnlyInvalid) {
   ForwardPropagator prop(p, {});
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());
   for (int k = 1; k <= 300; ++k) {
-    auto out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+    auto out =
+        prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
     ASSERT_TRUE(out);
     const double age = k * 0.005;
     EXPECT_NEAR(out->correction_age_s, age, 1e-9);
@@ -199,7 +204,8 @@ TEST(ForwardPropagator, HealthGoesCorrectedImuOnlyInvalid) {
   }
   // A correction brings it back.
   prop.set_anchor(anchor_at(300 * kPeriodNs), small_covariance(), core::AccelNormaliser());
-  auto out = prop.on_imu(sample(301 * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+  auto out =
+      prop.on_imu(sample(301 * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
   ASSERT_TRUE(out);
   EXPECT_EQ(out->health, Health::kCorrected);
 }
@@ -207,14 +213,16 @@ TEST(ForwardPropagator, HealthGoesCorrectedImuOnlyInvalid) {
 TEST(ForwardPropagator, LargeAnchorJumpBumpsResetCounter) {
   ForwardPropagator prop(params_for(PropagationMode::kIntegrated), {});
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());
-  for (int k = 1; k <= 20; ++k) prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+  for (int k = 1; k <= 20; ++k)
+    prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
   core::NavState small_fix = anchor_at(10 * kPeriodNs);
   small_fix.p_w_i = Eigen::Vector3d(0.01, 0, 0);
   EXPECT_FALSE(prop.set_anchor(small_fix, small_covariance(), core::AccelNormaliser()).reset);
   core::NavState jump = anchor_at(15 * kPeriodNs);
   jump.p_w_i = Eigen::Vector3d(2.0, 0, 0);
   EXPECT_TRUE(prop.set_anchor(jump, small_covariance(), core::AccelNormaliser()).reset);
-  auto out = prop.on_imu(sample(21 * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
+  auto out =
+      prop.on_imu(sample(21 * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
   ASSERT_TRUE(out);
   EXPECT_EQ(out->reset_counter, 1u);
 }
@@ -253,7 +261,8 @@ TEST(ForwardPropagator, BadSamplesNeverProduceNaNOrBackwardTime) {
 
 TEST(ForwardPropagator, AccelerometerInGIsNormalisedLikeTheEstimator) {
   // Same motion fed in g and in m/s² with the estimator's normaliser: identical outputs.
-  const auto g_units = core::AccelNormaliser::from_static_mean(1.0, core::AccelerationUnit::kAuto, kG, false);
+  const auto g_units =
+      core::AccelNormaliser::from_static_mean(1.0, core::AccelerationUnit::kAuto, kG, false);
   ASSERT_EQ(g_units.unit(), core::AccelerationUnit::kG);
   ForwardPropagator in_g(params_for(PropagationMode::kIntegrated), {});
   ForwardPropagator in_si(params_for(PropagationMode::kIntegrated), {});

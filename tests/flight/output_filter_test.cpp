@@ -76,8 +76,8 @@ TEST(OutputFilter, PredictiveModeHasNoLagInSteadyMotion) {
     if (k > 0) {
       // Exact circular motion increment for body velocity (1,0,0) at yaw rate ω.
       const double y0 = yaw_rate * (k - 1) * dt;
-      p += Eigen::Vector3d(std::sin(yaw) - std::sin(y0), std::cos(y0) - std::cos(yaw), 0) /
-           yaw_rate;
+      p +=
+          Eigen::Vector3d(std::sin(yaw) - std::sin(y0), std::cos(y0) - std::cos(yaw), 0) / yaw_rate;
     }
     out.p_w_i_raw = p;
     FlightOutput out_paper = out;

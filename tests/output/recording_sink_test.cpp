@@ -17,7 +17,8 @@ flight::FlightOutput output_at(int k) {
   flight::FlightOutput o;
   o.t_ns = 1'000'000'000 + k * 5'000'000LL;
   o.p_w_i = o.p_w_i_raw = Eigen::Vector3d(0.01 * k, -0.02 * k, 1.0);
-  o.q_w_i = o.q_w_i_raw = Eigen::Quaterniond(Eigen::AngleAxisd(0.001 * k, Eigen::Vector3d::UnitZ()));
+  o.q_w_i = o.q_w_i_raw =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.001 * k, Eigen::Vector3d::UnitZ()));
   o.v_i = Eigen::Vector3d(2.0, -4.0, 0.1);
   o.omega_i = Eigen::Vector3d(0, 0, 0.2);
   o.pose_covariance = Eigen::Matrix<double, 6, 6>::Identity() * (1e-4 * (k + 1));

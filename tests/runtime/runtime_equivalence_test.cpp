@@ -58,8 +58,8 @@ template <typename Runtime>
 void feed(const sim::SimulatedFlight& f, Runtime& rt) {
   std::size_t i = 0, l = 0;
   while (i < f.imu.size() || l < f.lidar.size()) {
-    const bool take_imu = l >= f.lidar.size() ||
-                          (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
+    const bool take_imu =
+        l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
     if (take_imu) {
       rt.push_imu(f.imu[i++]);
     } else {
