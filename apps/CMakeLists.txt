@@ -25,3 +25,11 @@ foreach(entry IN LISTS _frlio_cmds)
     target_link_libraries(frlio PRIVATE ${parts})
   endif()
 endforeach()
+
+# The command line end to end (sim → bag info → replay → eval), as a user runs it.
+if(FRLIO_BUILD_TESTS)
+  add_test(NAME cli_end_to_end
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/end_to_end.sh $<TARGET_FILE:frlio>
+                   ${PROJECT_BINARY_DIR}/cli_end_to_end)
+  set_tests_properties(cli_end_to_end PROPERTIES LABELS "e2e" TIMEOUT 300)
+endif()
