@@ -33,7 +33,8 @@ demo: build
 tsan: setup
 	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRLIO_SANITIZER=thread -DFRLIO_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3 > build-tsan.configure.log 2>&1 || (cat build-tsan.configure.log; exit 1)
 	cmake --build build-tsan -j $(JOBS) --target frlio_runtime_tests frlio_flight_tests
-	cd build-tsan && ctest --output-on-failure -R 'runtime|flight'
+	TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/runtime/frlio_runtime_tests
+	TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/flight/frlio_flight_tests
 
 # Short libFuzzer runs of every parser (clang from Debian).
 fuzz-smoke: setup
