@@ -28,7 +28,7 @@ void RecordingSink::on_odometry(const flight::FlightOutput& out) {
 
 void RecordingSink::on_path(const std::vector<runtime::PathPose>& poses) {
   if (poses.empty()) return;
-  paths_.push_back(PathSnapshot{poses.back().t_ns, {poses.back()}});  // the appended pose
+  path_poses_.push_back(poses.back());  // the appended pose; messages are rebuilt at write()
 }
 
 void RecordingSink::on_scan(const pipeline::ScanOutput& scan) {
@@ -173,11 +173,11 @@ void RecordingSink::write(const std::string& dir) const {
     std::size_t index;
   };
   std::vector<Event> events;
-  events.reserve(odometry_.size() + paths_.size() + clouds_.size());
+  events.reserve(odometry_.size() + path_poses_.size() + clouds_.size());
   for (std::size_t k = 0; k < odometry_.size(); ++k)
     events.push_back({odometry_[k].t_ns, Kind::kOdom, k});
-  for (std::size_t k = 0; k < paths_.size(); ++k)
-    events.push_back({paths_[k].t_ns, Kind::kPath, k});
+  for (std::size_t k = 0; k < path_poses_.size(); ++k)
+    events.push_back({path_poses_[k].t_ns, Kind::kPath, k});
   for (std::size_t k = 0; k < clouds_.size(); ++k)
     events.push_back({clouds_[k].t_ns, Kind::kCloud, k});
   std::stable_sort(events.begin(), events.end(),
@@ -196,7 +196,7 @@ void RecordingSink::write(const std::string& dir) const {
         break;
       }
       case Kind::kPath: {
-        path_so_far.push_back(paths_[e.index].poses.front());
+        path_so_far.push_back(path_poses_[e.index]);
         const std::size_t first =
             path_so_far.size() > kMaxPathPoses ? path_so_far.size() - kMaxPathPoses : 0;
         io::codec::encode_cdr(to_path(std::span(path_so_far).subspan(first), options_.frames),

@@ -39,16 +39,12 @@ class RecordingSink : public runtime::OutputSink {
     int64_t t_ns = 0;
     std::vector<Eigen::Vector3f> points_w;
   };
-  struct PathSnapshot {
-    int64_t t_ns = 0;
-    std::vector<runtime::PathPose> poses;
-  };
   RecordingOptions options_;
   int64_t wall_origin_ns_ = 0;
   // Each vector has one writer thread (odometry: IMU or mapping; paths: path; scans: mapping).
   std::vector<flight::FlightOutput> odometry_;
   std::vector<int64_t> odometry_wall_ns_;
-  std::vector<PathSnapshot> paths_;
+  std::vector<runtime::PathPose> path_poses_;  ///< the pose each /path message appended
   std::vector<core::NavState> scan_states_;
   std::vector<Cloud> clouds_;
 };
