@@ -35,6 +35,10 @@ if(FRLIO_BUILD_BENCH)
 endif()
 if(FRLIO_FUZZ)
   add_custom_target(fuzz_targets)
+  # Instrument the libraries under test too, not just the harnesses: without coverage feedback
+  # from the parsers libFuzzer explores almost nothing (coverage 191 vs 1869 on the ROS 1 scanner).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Libraries, lowest layer first (style.md: core/map need only Eigen; apps compose everything).
@@ -49,6 +53,7 @@ add_subdirectory(src/pipeline)
 add_subdirectory(src/output)
 if(FRLIO_WITH_DDS)
   add_subdirectory(src/dds)
+  add_subdirectory(src/node)
 endif()
 add_subdirectory(apps)
 
@@ -58,6 +63,8 @@ if(FRLIO_BUILD_TESTS)
   endforeach()
   if(FRLIO_WITH_DDS)
     add_subdirectory(tests/dds)
+    add_subdirectory(tests/dds_fastdds)  # skips itself without Fast DDS
+    add_subdirectory(tests/node)
   endif()
 endif()
 if(FRLIO_BUILD_BENCH)

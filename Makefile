@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 CMAKE := cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(CMAKE_FLAGS)
 
-.PHONY: setup configure build test test-slow bench demo tsan fuzz-smoke format clean
+.PHONY: setup configure build test test-slow bench demo accuracy tsan fuzz-smoke format clean
 
 setup:
 	@bash scripts/setup.sh
@@ -26,8 +26,16 @@ test-slow: build
 bench: build
 	bash scripts/run_benchmarks.sh $(BUILD_DIR)
 
-demo: build
+# Builds only the frlio binary (not the tests and benches), then runs the experiments.
+demo: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target frlio
 	bash scripts/demo.sh $(BUILD_DIR)
+
+# The estimator's accuracy table (every scene x trajectory x IMU unit x LiDAR rate) into
+# results/accuracy/table.md; ACC_DURATION / ACC_JOBS etc. in scripts/accuracy_table.sh.
+accuracy: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target frlio
+	bash scripts/accuracy_table.sh $(BUILD_DIR)
 
 # Runtime tests under ThreadSanitizer.
 tsan: setup

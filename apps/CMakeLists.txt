@@ -13,6 +13,7 @@ set(_frlio_cmds
   "replay|frlio_output;frlio_pipeline;frlio_runtime;frlio_flight;frlio_core;frlio_core_input;frlio_map;frlio_io;frlio_eval")
 if(FRLIO_WITH_DDS)
   list(APPEND _frlio_cmds "dds|frlio_dds;frlio_runtime;frlio_flight;frlio_core;frlio_io")
+  list(APPEND _frlio_cmds "run|frlio_node;frlio_dds;frlio_io")
 endif()
 foreach(entry IN LISTS _frlio_cmds)
   string(REPLACE "|" ";" parts "${entry}")

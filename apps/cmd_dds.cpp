@@ -17,6 +17,7 @@
 #include "dds/participant.hpp"
 #include "dds/subscriber.hpp"
 #include "io/bag/bag_reader.hpp"
+#include "stop_signal.hpp"
 
 namespace frlio::apps {
 namespace {
@@ -72,8 +73,18 @@ std::unique_ptr<dds::Subscriber> subscribe(dds::Participant& p, const std::strin
                  found->dds_type.c_str());
     return nullptr;
   }
-  return std::make_unique<dds::Subscriber>(
-      p, topic, found->ros_type, found->reliable ? dds::ros_default_qos() : dds::sensor_data_qos());
+  dds::QosProfile qos = found->reliable ? dds::ros_default_qos() : dds::sensor_data_qos();
+  qos.depth = 1000;  // history only: hz/echo must not lose samples to their own scheduling
+  auto sub = std::make_unique<dds::Subscriber>(p, topic, found->ros_type, qos);
+  // The writer is known, so matching is immediate unless QoS (or partition) differs: say so
+  // instead of waiting silently; with nothing matched there is nothing to receive.
+  const dds::MatchResult match = sub->wait_for_publishers(2s);
+  if (!match.ok) {
+    const bool none = match.status.matched == 0;
+    std::fprintf(stderr, "frlio: %s%s\n", none ? "" : "warning: ", match.message.c_str());
+    if (none && match.status.incompatible_qos_total > 0) return nullptr;
+  }
+  return sub;
 }
 
 struct PlayArgs {
@@ -86,6 +97,7 @@ struct PlayArgs {
 };
 
 int run_play(const PlayArgs& a) {
+  StopSignal stop;  // before any DDS thread: Ctrl-C ends playback (and --loop) cleanly
   std::unique_ptr<io::BagReader> bag = io::open_bag(a.bag);
   dds::Participant participant(a.domain.options());
   dds::PlayOptions o;
@@ -93,7 +105,8 @@ int run_play(const PlayArgs& a) {
   o.loop = a.loop;
   o.topics = a.topics;
   o.wait_for_subscribers = std::chrono::milliseconds(static_cast<int64_t>(a.wait_s * 1000));
-  const dds::PlayReport r = dds::play_bag(participant, *bag, o);
+  const dds::PlayReport r =
+      dds::play_bag(participant, *bag, o, [&stop] { return !stop.requested(); });
   if (!r.match_warning.empty())
     std::fprintf(stderr, "frlio play: warning: %s\n", r.match_warning.c_str());
   for (const dds::PlayTopicStats& t : r.topics) {
@@ -143,6 +156,7 @@ struct HzArgs {
 };
 
 int run_hz(const HzArgs& a) {
+  StopSignal stop;  // Ctrl-C prints the total and exits 0, like a --duration end
   dds::Participant participant(a.domain.options());
   auto sub =
       subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
@@ -153,7 +167,9 @@ int run_hz(const HzArgs& a) {
   const auto start = Clock::now();
   auto next_print = start + 1s;
   uint64_t total = 0;
-  while (a.duration_s <= 0 || Clock::now() - start < std::chrono::duration<double>(a.duration_s)) {
+  while (
+      !stop.requested() &&
+      (a.duration_s <= 0 || Clock::now() - start < std::chrono::duration<double>(a.duration_s))) {
     sub->wait(100ms);
     batch.clear();
     sub->take_cdr(batch, 1024);
@@ -200,6 +216,7 @@ struct EchoArgs {
 };
 
 int run_echo(const EchoArgs& a) {
+  StopSignal stop;
   dds::Participant participant(a.domain.options());
   auto sub =
       subscribe(participant, a.topic, std::chrono::milliseconds(int64_t(a.discover_s * 1000)));
@@ -207,7 +224,7 @@ int run_echo(const EchoArgs& a) {
   std::vector<dds::ReceivedSample> batch;
   std::size_t printed = 0, rejected = 0;
   const auto start = Clock::now();
-  while (a.count == 0 || printed < a.count) {
+  while (!stop.requested() && (a.count == 0 || printed < a.count)) {
     if (a.timeout_s > 0 && Clock::now() - start > std::chrono::duration<double>(a.timeout_s)) break;
     sub->wait(100ms);
     batch.clear();

@@ -34,6 +34,9 @@ struct ReplayArgs {
   bool no_cloud = false;
   bool imu_fifo = false;
   int imu_cpu = -1;
+  double imu_spin_us = 0;
+  double player_spin_us = 200;
+  bool player_fifo = false;
 };
 
 /// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
@@ -73,14 +76,17 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   opt.record_clouds = !args.no_cloud;
   opt.imu_thread_fifo = args.imu_fifo;
   opt.imu_thread_cpu = args.imu_cpu;
+  opt.imu_spin_window_ns = static_cast<int64_t>(args.imu_spin_us * 1e3);
+  opt.player_spin_tail_ns = static_cast<int64_t>(args.player_spin_us * 1e3);
+  opt.player_fifo = args.player_fifo;
   auto bar = std::make_shared<ProgressBar>();
   if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
   const flight::FlightParams fp = output::runtime_params(config).flight;
   std::printf(
       "flight layer: %s, %s propagation, alpha %.3f (EMA cutoff %.2f Hz at 200 Hz)\n",
       config.publish.mode == io::PublishMode::kScanRate ? "scan_rate (baseline)" : "imu_rate",
-      fp.mode == flight::PropagationMode::kSingleStep ? "single_step" : "integrated", fp.alpha,
-      flight::ema_cutoff_hz(fp.alpha, 200.0));
+      fp.propagation == flight::PropagationMode::kSingleStep ? "single_step" : "integrated",
+      fp.alpha, flight::ema_cutoff_hz(fp.alpha, 200.0));
   const runtime::RunReport report = output::run_flight_replay(opt);
   if (!args.quiet) bar->done();
   std::printf("%s", runtime::to_markdown(report).c_str());
@@ -184,6 +190,20 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
                 "With --realtime: run the IMU thread under SCHED_FIFO (root or CAP_SYS_NICE; a "
                 "refusal is reported)");
   cmd->add_option("--imu-cpu", args->imu_cpu, "With --realtime: pin the IMU thread to this CPU");
+  cmd->add_option("--imu-spin-us", args->imu_spin_us,
+                  "With --realtime: the IMU thread polls for samples from this long before to this "
+                  "long after each expected arrival instead of blocking (0 = block; costs about "
+                  "2·window/period of a core)")
+      ->check(CLI::Range(0.0, 2000.0))
+      ->capture_default_str();
+  cmd->add_option("--player-spin-us", args->player_spin_us,
+                  "With --realtime: the bag player polls this long before each message is due "
+                  "(sensor-clock precision; 0 = sleep only)")
+      ->check(CLI::Range(0.0, 5000.0))
+      ->capture_default_str();
+  cmd->add_flag("--player-fifo", args->player_fifo,
+                "With --realtime: run the bag player under SCHED_FIFO (below the IMU thread), so "
+                "machine load does not delay the arrivals: it stands in for a sensor's clock");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

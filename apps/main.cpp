@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
 #ifdef FRLIO_HAS_DDS_CMD
   frlio::apps::add_dds_commands(app, status);
 #endif
+#ifdef FRLIO_HAS_RUN_CMD
+  frlio::apps::add_run_command(app, status);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

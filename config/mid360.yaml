@@ -32,6 +32,13 @@ mapping:
   filter_size_map: 0.2             # m
   max_iteration: 3                 # 4 passes at most
   cube_side_length: 200.0          # m, > 3 x det_range
+  # Degeneracy flag (status degraded): smallest eigenvalue of sum(n n^T) over the effective points
+  # (position block of H^T H). Plane normals fitted to 2 cm-noise Mid-360 points scatter by a few
+  # degrees, so even a direction no surface constrains collects ~N sigma_n^2 = 10-40 at the
+  # ~1600 effective points of a 0.2 m-voxel scan (measured in the simulated corridor: p90 23-33,
+  # max 41); a real constraint in the closed 6 x 6 m arena gives >= 43 (median 110-300). The
+  # built-in default 10 is below that noise floor and never fires.
+  degeneracy_min_eig_position: 40.0
 
 init:
   duration_s: 1.0                  # stand still this long after power-up

@@ -3,7 +3,8 @@
 #  1. simulate the 60 s arena figure-eight (vibrating IMU) and the same flight with 1.5 s of LiDAR
 #     removed;
 #  2. replay both through the baseline (scan-rate, FAST-LIO behaviour) and the flight-ready
-#     (IMU-rate) modes — the flight-ready runs in real time through the threaded runtime;
+#     (IMU-rate) modes — the flight-ready runs in real time through the threaded runtime, one flight
+#     after the other;
 #  3. evaluate against ground truth and print the comparison beside the paper's numbers.
 set -euo pipefail
 build="${1:-build}"
@@ -15,21 +16,31 @@ dropout_end="$(awk "BEGIN{print ${dropout_start} + 1.5}")"
 rm -rf "$out"
 mkdir -p "$out"
 log() { printf '\n== %s\n' "$*"; }
+# Waits for every background job and fails if any failed (plain `wait` ignores their status).
+wait_all() { local pid; for pid in $(jobs -p); do wait "$pid"; done; }
 
 log "simulating ${duration} s arena figure-eight flights (seed 1)"
 "$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
   --out "$out/flight" &
 "$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
   --lidar-dropout "${dropout_start}:1.5" --out "$out/flight_dropout" &
-wait
+wait_all
 
-log "replaying: flight-ready (real time, threaded) and baseline (deterministic)"
-"$frlio" replay "$out/flight" --realtime --imu-fifo --quiet --no-cloud --out "$out/ready" > "$out/ready.log" &
-"$frlio" replay "$out/flight_dropout" --realtime --imu-fifo --quiet --no-cloud --out "$out/ready_dropout" > "$out/ready_dropout.log" &
-wait
-"$frlio" replay "$out/flight" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline" > "$out/baseline.log"
-"$frlio" replay "$out/flight_dropout" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline_dropout" > "$out/baseline_dropout.log"
-"$frlio" replay "$out/flight" --flight --propagation single_step --quiet --no-cloud --out "$out/single_step" > "$out/single_step.log"
+# The real-time replays run one after another, each alone on the machine: two at once on 2 cores
+# measure the contention, not the runtime. The IMU thread runs under SCHED_FIFO (a refusal is
+# reported in the run report) and polls ± ${imu_spin_us} µs around each expected sample; the bag
+# player, which stands in for the sensor's clock, runs under SCHED_FIFO below it.
+imu_spin_us="${DEMO_IMU_SPIN_US:-200}"
+realtime=(--realtime --imu-fifo --player-fifo --imu-spin-us "$imu_spin_us" --quiet --no-cloud)
+log "replaying: flight-ready (real time, threaded; ${duration} s each, one after the other)"
+"$frlio" replay "$out/flight" "${realtime[@]}" --out "$out/ready" > "$out/ready.log"
+"$frlio" replay "$out/flight_dropout" "${realtime[@]}" --out "$out/ready_dropout" > "$out/ready_dropout.log"
+log "replaying: baseline and single-step (deterministic)"
+# Deterministic (modelled anchor latency): results do not depend on load, so these run in parallel.
+"$frlio" replay "$out/flight" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline" > "$out/baseline.log" &
+"$frlio" replay "$out/flight_dropout" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline_dropout" > "$out/baseline_dropout.log" &
+"$frlio" replay "$out/flight" --flight --propagation single_step --quiet --no-cloud --out "$out/single_step" > "$out/single_step.log" &
+wait_all
 
 gt="$out/flight/ground_truth_imu.tum"
 gt_vel="$out/flight/ground_truth_velocity.csv"
@@ -49,6 +60,8 @@ log "evaluating"
 
 log "real-time behaviour of the flight-ready run (threaded runtime)"
 cat "$out/ready/run_report.md"
+log "real-time behaviour of the flight-ready dropout run"
+cat "$out/ready_dropout/run_report.md"
 
 cat <<'PAPER'
 

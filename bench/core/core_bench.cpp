@@ -72,7 +72,7 @@ void BM_ProcessScanRoom(benchmark::State& state) {
       break;
     }
     feed();
-    deskew += r.timings.deskew_us;
+    deskew += r.timings.deskew_us + r.timings.downsample_us;  // deskew + voxel filter, as before
     update += r.timings.update_us;
     map += r.timings.map_us;
     ++n;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <time.h>
+
 #include "core/imu_init.hpp"
 #include "core/scan_registration.hpp"
 #include "core/scan_trajectory.hpp"
@@ -57,9 +59,21 @@ bool has_state(ScanStatus s) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double elapsed_us(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::micro>(b - a).count();
+// Wall and thread-CPU time at one instant (the CPU clock excludes time other processes took).
+struct Stamp {
+  std::chrono::steady_clock::time_point wall;
+  double cpu_us = 0;
+  static Stamp now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return {std::chrono::steady_clock::now(), 1e6 * double(ts.tv_sec) + 1e-3 * double(ts.tv_nsec)};
+  }
+};
+
+// Adds the time from a to b to one stage field of both timing records.
+void add_stage(ScanResult& out, double ScanTimings::*field, const Stamp& a, const Stamp& b) {
+  out.timings.*field += std::chrono::duration<double, std::micro>(b.wall - a.wall).count();
+  out.cpu_timings.*field += b.cpu_us - a.cpu_us;
 }
 
 map::IkdTreeParams tree_params(const EstimatorParams& p) {
@@ -261,9 +275,10 @@ void Estimator::Impl::insert_into_map(int64_t t_ns) {
 }
 
 void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
-  const Clock::time_point t_start = Clock::now();
+  const Stamp t_start = Stamp::now();
   out.status = ScanStatus::kInitialising;
   out.timings = {};
+  out.cpu_timings = {};
   out.input_points = out.downsampled_points = out.effective_points = out.iterations = 0;
   out.converged = false;
   out.min_eig_position = out.min_eig_rotation = 0.0;
@@ -273,7 +288,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     out.state = x;
     out.covariance = P;
     out.map_points = tree.size();
-    out.timings.total_us = elapsed_us(t_start, Clock::now());
+    add_stage(out, &ScanTimings::total_us, t_start, Stamp::now());
   };
   if (!initialised) {
     try_init(scan, out);
@@ -291,15 +306,17 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     finish();
     return;
   }
-  const Clock::time_point t_prop = Clock::now();
-  out.timings.propagate_us = elapsed_us(t_start, t_prop);
+  const Stamp t_prop = Stamp::now();
+  add_stage(out, &ScanTimings::propagate_us, t_start, t_prop);
 
   counters.points_dropped_invalid += deskew_to_end(scan.points, trajectory, x, deskewed);
+  const Stamp t_deskew = Stamp::now();
+  add_stage(out, &ScanTimings::deskew_us, t_prop, t_deskew);
   voxel.apply(deskewed, params.filter_size_surf_m, down, params.scan_voxel);
   out.input_points = static_cast<int>(deskewed.size());
   out.downsampled_points = static_cast<int>(down.size());
-  const Clock::time_point t_deskew = Clock::now();
-  out.timings.deskew_us = elapsed_us(t_prop, t_deskew);
+  const Stamp t_down = Stamp::now();
+  add_stage(out, &ScanTimings::downsample_us, t_deskew, t_down);
 
   if (gap) {
     out.status = ScanStatus::kImuGap;  // deskew unreliable: no update, no insertion
@@ -313,23 +330,23 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     map_built = true;
     map_built_t_ns = scan.end_ns;
     out.status = ScanStatus::kMapInitialised;
-    out.timings.map_us = elapsed_us(t_deskew, Clock::now());
+    add_stage(out, &ScanTimings::map_us, t_down, Stamp::now());
   } else {
     // Move the local cube with the predicted LiDAR position (FAST-LIO does this before the
     // update), then register, then insert.
-    const Clock::time_point t0 = Clock::now();
     const map::LocalMapUpdate lm = local_map.update(x.p_w_i + x.R_w_i * x.t_i_l);
     if (lm.status == map::LocalMapUpdate::Status::kMoved) {
       for (const Eigen::AlignedBox3f& box : lm.boxes_to_delete) tree.delete_box(box);
     }
-    const Clock::time_point t1 = Clock::now();
+    const Stamp t1 = Stamp::now();
     update(out);
-    const Clock::time_point t2 = Clock::now();
+    const Stamp t2 = Stamp::now();
     // FAST-LIO inserts even without effective points (else an unmapped region never heals).
     insert_into_map(scan.end_ns);
-    const Clock::time_point t3 = Clock::now();
-    out.timings.update_us = elapsed_us(t1, t2);
-    out.timings.map_us = elapsed_us(t0, t1) + elapsed_us(t2, t3);
+    const Stamp t3 = Stamp::now();
+    add_stage(out, &ScanTimings::map_us, t_down, t1);
+    add_stage(out, &ScanTimings::update_us, t1, t2);
+    add_stage(out, &ScanTimings::map_us, t2, t3);
   }
   register_points(out);
   finish();

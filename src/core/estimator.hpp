@@ -35,12 +35,14 @@ enum class ScanStatus {
 /// True when the result carries a valid state (everything but the init and skipped statuses).
 [[nodiscard]] bool has_state(ScanStatus status);
 
-/// Wall time spent per stage of process_scan, µs.
+/// Time spent per stage of process_scan, µs: wall time in ScanResult::timings, this thread's CPU
+/// time in ScanResult::cpu_timings (the useful figure on a loaded machine).
 struct ScanTimings {
-  double propagate_us = 0;  ///< IMU forward propagation (state + covariance)
-  double deskew_us = 0;     ///< backward deskew + voxel downsample
-  double update_us = 0;     ///< k-NN search, plane fits and IESKF iterations
-  double map_us = 0;        ///< local-cube move, box delete, insertion
+  double propagate_us = 0;   ///< IMU forward propagation (state + covariance)
+  double deskew_us = 0;      ///< backward deskew of every point to scan end
+  double downsample_us = 0;  ///< filter_size_surf voxel filter
+  double update_us = 0;      ///< k-NN search, plane fits and IESKF iterations
+  double map_us = 0;         ///< local-cube move, box delete, insertion
   double total_us = 0;
 };
 
@@ -49,12 +51,13 @@ struct ScanResult {
   ScanStatus status = ScanStatus::kInitialising;
   NavState state;                                ///< corrected state at scan end (t_ns = scan end)
   StateMatrix covariance = StateMatrix::Zero();  ///< posterior of THIS scan (error-state order)
-  ScanTimings timings;
-  int input_points = 0;        ///< valid points received
-  int downsampled_points = 0;  ///< after the filter_size_surf voxel filter
-  int effective_points = 0;    ///< points with an accepted plane in the last pass
-  int iterations = 0;          ///< IESKF passes run
-  bool converged = false;      ///< stopped on the convergence test (not on the pass limit)
+  ScanTimings timings;                           ///< wall
+  ScanTimings cpu_timings;                       ///< thread CPU time (CLOCK_THREAD_CPUTIME_ID)
+  int input_points = 0;                          ///< valid points received
+  int downsampled_points = 0;                    ///< after the filter_size_surf voxel filter
+  int effective_points = 0;                      ///< points with an accepted plane in the last pass
+  int iterations = 0;                            ///< IESKF passes run
+  bool converged = false;  ///< stopped on the convergence test (not on the pass limit)
   /// Smallest eigenvalue of the position / rotation 3×3 blocks of HᵀH (unweighted; m⁰ and m²),
   /// HᵀH accumulated over the effective points of the last pass. Small = degenerate direction.
   double min_eig_position = 0;

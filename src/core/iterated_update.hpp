@@ -24,6 +24,13 @@ struct MeasurementSystem {
     Htr.noalias() += h * r;
     ++count;
   }
+  /// Same for an h whose extrinsic columns (6..11) are zero: only the pose block changes.
+  void add_pose_only(const Eigen::Matrix<double, kMeasDim, 1>& h, double r) {
+    const Eigen::Matrix<double, 6, 1> h6 = h.head<6>();
+    HtH.topLeftCorner<6, 6>().noalias() += h6 * h6.transpose();
+    Htr.head<6>().noalias() += h6 * r;
+    ++count;
+  }
 };
 
 /// Inverse of a boxplus_error_jacobian (block diagonal: identity except the SO(3)/S² blocks).

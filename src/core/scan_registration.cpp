@@ -1,7 +1,9 @@
 // The IESKF update loop; docs/estimator.md §Update.
 #include "core/scan_registration.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -12,6 +14,31 @@
 namespace frlio::core {
 namespace {
 
+// Squared distance exactly as the k-d tree computes it (float, same order), so reordered reused
+// neighbours sort as a fresh search would sort them.
+float tree_sq_dist(const Eigen::Vector3f& a, const Eigen::Vector3f& q) {
+  const float dx = a.x() - q.x();
+  const float dy = a.y() - q.y();
+  const float dz = a.z() - q.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Records where a search was made and the distances of its k-th and (k+1)-th neighbours, and
+// trims `nb` to the k nearest (what a k-search returns).
+void record_search(const Eigen::Vector3f& q, int k, float max_dist, map::KnnResult& nb,
+                   RegistrationWorkspace::Search& rec) {
+  rec.query = q;
+  const auto found = static_cast<int>(nb.points.size());
+  rec.kth_m = found >= k ? std::sqrt(nb.sq_dist_m2[k - 1]) : 0.0f;
+  // No (k+1)-th within max_dist: every other map point is farther than that.
+  rec.next_m = found > k ? std::sqrt(nb.sq_dist_m2[k])
+                         : (max_dist > 0.0f ? max_dist : std::numeric_limits<float>::infinity());
+  if (found > k) {
+    nb.points.resize(static_cast<std::size_t>(k));
+    nb.sq_dist_m2.resize(static_cast<std::size_t>(k));
+  }
+}
+
 // Smallest eigenvalue of a symmetric 3×3 block.
 double min_eigenvalue(const Eigen::Matrix3d& A) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
@@ -21,13 +48,49 @@ double min_eigenvalue(const Eigen::Matrix3d& A) {
 
 }  // namespace
 
+// k-NN of q through the tree, asking for one neighbour more to know how far the (k+1)-th is.
+void search_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k, float max_dist,
+                       map::KnnResult& nb, RegistrationWorkspace::Search& rec) {
+  tree.knn(q, k + 1, max_dist, nb);
+  record_search(q, k, max_dist, nb, rec);
+}
+
+// The k neighbours found at rec.query are still the k nearest of q when q moved by less than
+// half the gap between the k-th and (k+1)-th distances (triangle inequality; a margin covers
+// float rounding). Then only their distances and order are refreshed, exactly as a new search
+// would return them.
+bool reuse_neighbours(const Eigen::Vector3f& q, int k, float max_dist,
+                      const RegistrationWorkspace::Search& rec, map::KnnResult& nb,
+                      bool& reordered) {
+  reordered = false;
+  const float max_d2 = max_dist * max_dist;  // as the tree squares it
+  if (static_cast<int>(nb.points.size()) < k) return false;
+  const double moved_m = (q - rec.query).cast<double>().norm();
+  const double margin_m = 1e-4 + 1e-4 * double(rec.next_m);
+  if (!(double(rec.kth_m) + 2.0 * moved_m + margin_m < double(rec.next_m))) return false;
+  for (int j = 0; j < k; ++j) {
+    nb.sq_dist_m2[j] = tree_sq_dist(nb.points[j], q);
+    if (max_dist > 0.0f && !(nb.sq_dist_m2[j] <= max_d2)) return false;
+  }
+  for (int j = 1; j < k; ++j) {  // insertion sort, stable (k is small)
+    for (int m = j; m > 0 && nb.sq_dist_m2[m] < nb.sq_dist_m2[m - 1]; --m) {
+      std::swap(nb.sq_dist_m2[m], nb.sq_dist_m2[m - 1]);
+      std::swap(nb.points[m], nb.points[m - 1]);
+      reordered = true;
+    }
+  }
+  return true;
+}
+
 RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdTree& tree,
                                   std::span<const Eigen::Vector3f> down, NavState& x,
                                   StateMatrix& P, RegistrationWorkspace& ws) {
   RegistrationOutcome out;
   const std::size_t n = down.size();
   if (ws.neighbours.size() < n) ws.neighbours.resize(n);
+  ws.searches.resize(n);
   ws.planes.resize(n);
+  ws.plane_ok.assign(n, 0);
   ws.selected.assign(n, 0);
   const int k = params.num_neighbors;
   const float max_dist = static_cast<float>(std::sqrt(params.max_neighbor_sq_dist_m2));
@@ -54,10 +117,18 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
       const Eigen::Vector3d p_w = R_w_l * p_l + t_w_l;
       if (research) {
         map::KnnResult& nb = ws.neighbours[i];
-        tree.knn(p_w.cast<float>(), k, max_dist, nb);
-        ws.selected[i] = static_cast<int>(nb.points.size()) >= k &&
-                         fit_plane(std::span<const Eigen::Vector3f>(nb.points.data(), k),
-                                   params.plane_threshold_m, ws.planes[i]);
+        const Eigen::Vector3f q = p_w.cast<float>();
+        bool reordered = false;
+        // Later searches of the scan re-use the neighbours when provably unchanged.
+        const bool reused =
+            pass > 0 && reuse_neighbours(q, k, max_dist, ws.searches[i], nb, reordered);
+        if (!reused) search_neighbours(tree, q, k, max_dist, nb, ws.searches[i]);
+        if (!reused || reordered) {
+          ws.plane_ok[i] = static_cast<int>(nb.points.size()) >= k &&
+                           fit_plane(std::span<const Eigen::Vector3f>(nb.points.data(), k),
+                                     params.plane_threshold_m, ws.planes[i]);
+        }
+        ws.selected[i] = ws.plane_ok[i];
       }
       if (ws.selected[i] == 0) continue;
       const double r = ws.planes[i].n.dot(p_w) + ws.planes[i].d;
@@ -66,7 +137,13 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
         ws.selected[i] = 0;  // out until the next neighbour search (FAST-LIO)
         continue;
       }
-      sys.add(point_to_plane_jacobian(x, p_l, ws.planes[i].n, with_extrinsic), r);
+      const Eigen::Matrix<double, kMeasDim, 1> h =
+          point_to_plane_jacobian(x, p_l, ws.planes[i].n, with_extrinsic);
+      if (with_extrinsic) {
+        sys.add(h, r);
+      } else {
+        sys.add_pose_only(h, r);  // the extrinsic columns are zero
+      }
     }
     research = false;
     if (sys.count == 0) continue;  // this pass has nothing to fuse (FAST-LIO skips it)

@@ -18,9 +18,24 @@ namespace frlio::core {
 /// Buffers reused across scans (allocation-free once warm). neighbours[i] holds the last k-NN
 /// result of point i (the map insertion policy reads it).
 struct RegistrationWorkspace {
+  /// Where the last tree search for a point was made and how far its k-th and (k+1)-th
+  /// neighbours were: a later pass may reuse the k neighbours if the point moved too little to
+  /// change them (see register_scan).
+  struct Search {
+    Eigen::Vector3f query = Eigen::Vector3f::Zero();
+    float kth_m = 0;   ///< distance of the k-th neighbour
+    float next_m = 0;  ///< distance of the (k+1)-th, or the search radius if there was none
+  };
   std::vector<map::KnnResult> neighbours;
+  std::vector<Search> searches;
   std::vector<Plane> planes;
+  std::vector<uint8_t> plane_ok;  ///< the last fit to neighbours[i] succeeded
   std::vector<uint8_t> selected;
+  // Scratch of the batched first search.
+  std::vector<Eigen::Vector3f> queries;              ///< world points at the prior
+  std::vector<std::pair<uint64_t, uint32_t>> order;  ///< (region key, point index)
+  std::vector<Eigen::Vector3f> candidates;           ///< map points around one region
+  std::vector<std::pair<float, uint32_t>> best;      ///< (squared distance, candidate)
 };
 
 struct RegistrationOutcome {
@@ -31,6 +46,20 @@ struct RegistrationOutcome {
   double min_eig_position = 0;  ///< smallest eigenvalue of HᵀH's position block (last pass)
   double min_eig_rotation = 0;  ///< same, rotation block (m²)
 };
+
+/// k nearest map points of q within max_dist (<= 0: unbounded) into `nb`, nearest first, as
+/// IkdTree::knn(q, k, max_dist) returns them; one more is searched so that `rec` records how far
+/// the (k+1)-th is, for reuse_neighbours().
+void search_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k, float max_dist,
+                       map::KnnResult& nb, RegistrationWorkspace::Search& rec);
+
+/// Turns `nb` (k neighbours searched at rec.query, tree unchanged since) into the k nearest of q
+/// without a search, when the move from rec.query provably cannot change the set: returns true
+/// and refreshes the distances and the order (`reordered` if it changed). Returns false when a
+/// new search is needed. The result equals a fresh search except where distances tie exactly.
+[[nodiscard]] bool reuse_neighbours(const Eigen::Vector3f& q, int k, float max_dist,
+                                    const RegistrationWorkspace::Search& rec, map::KnnResult& nb,
+                                    bool& reordered);
 
 /// Runs up to params.max_iteration + 1 passes from the prior (x, P) with the points p_l (LiDAR
 /// frame at x's time) and writes the posterior into x and P. Without effective points in any

@@ -2,6 +2,7 @@
 #include "core/voxel_filter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace frlio::core {
@@ -17,6 +18,32 @@ uint64_t cell(float v, double inv_leaf) {
   return static_cast<uint64_t>((i + kOffset) & kMask);
 }
 
+// Stable LSD radix sort by key, 11-bit digits: the keys are pushed in index order, so the
+// result is ordered by (key, index), exactly what std::sort of the pairs gives, in linear time.
+void radix_sort_by_key(std::vector<std::pair<uint64_t, uint32_t>>& v,
+                       std::vector<std::pair<uint64_t, uint32_t>>& tmp) {
+  constexpr int kBits = 11;
+  constexpr int kDigits = (63 + kBits - 1) / kBits;  // keys use 63 bits
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  std::array<std::array<uint32_t, kBuckets>, kDigits> count{};
+  for (const auto& e : v) {
+    for (int d = 0; d < kDigits; ++d) ++count[d][(e.first >> (d * kBits)) & (kBuckets - 1)];
+  }
+  tmp.resize(v.size());
+  for (int d = 0; d < kDigits; ++d) {
+    std::array<uint32_t, kBuckets>& c = count[d];
+    if (c[(v.empty() ? 0 : v[0].first >> (d * kBits)) & (kBuckets - 1)] == v.size()) continue;
+    uint32_t sum = 0;
+    for (uint32_t& b : c) {
+      const uint32_t n = b;
+      b = sum;
+      sum += n;
+    }
+    for (const auto& e : v) tmp[c[(e.first >> (d * kBits)) & (kBuckets - 1)]++] = e;
+    v.swap(tmp);
+  }
+}
+
 }  // namespace
 
 void VoxelFilter::apply(std::span<const Eigen::Vector3f> in, double leaf_m,
@@ -30,7 +57,7 @@ void VoxelFilter::apply(std::span<const Eigen::Vector3f> in, double leaf_m,
     const uint64_t key = (cell(p.x(), inv) << 42) | (cell(p.y(), inv) << 21) | cell(p.z(), inv);
     keys_.emplace_back(key, static_cast<uint32_t>(i));
   }
-  std::sort(keys_.begin(), keys_.end());
+  radix_sort_by_key(keys_, keys_scratch_);
   std::size_t i = 0;
   while (i < keys_.size()) {
     std::size_t j = i;

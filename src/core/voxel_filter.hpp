@@ -22,6 +22,7 @@ class VoxelFilter {
 
  private:
   std::vector<std::pair<uint64_t, uint32_t>> keys_;
+  std::vector<std::pair<uint64_t, uint32_t>> keys_scratch_;
 };
 
 }  // namespace frlio::core

@@ -1,5 +1,6 @@
 // Matching state of a reader or writer, and waiting for a match with a clear failure message
-// ("no subscriber matched /odom within 2 s", "QoS mismatch on /x: reliability").
+// ("no subscriber matched /odom within 2 s", "QoS mismatch on /x: reliability (1 incompatible
+// writer(s)); this reader requests reliable, the writer offers best_effort (...)").
 #pragma once
 
 #include <chrono>
@@ -12,6 +13,9 @@ struct EndpointStatus {
   int32_t matched = 0;                 ///< remote endpoints currently matched
   int32_t incompatible_qos_total = 0;  ///< endpoints of the topic rejected for QoS, so far
   std::string incompatible_policy;     ///< last policy that did not match ("" if none)
+  /// What the two sides disagree on and what to change, e.g. "this reader requests reliable, the
+  /// writer offers best_effort (subscribe with the sensor-data profile)"; "" if none.
+  std::string incompatible_detail;
 };
 
 /// Outcome of waiting for a match. ok == false carries the reason in `message`.

@@ -32,6 +32,9 @@ struct FlightOutput {
   Eigen::Vector3d v_w_raw = Eigen::Vector3d::Zero();      ///< world velocity, m/s
   Eigen::Vector3d v_i_raw = Eigen::Vector3d::Zero();      ///< v_i = R_w_iᵀ v_w
   Eigen::Vector3d omega_i_raw = Eigen::Vector3d::Zero();  ///< ω_m − b_g
+  /// Kinematic acceleration in body axes, Rᵀ(R(a_m − b_a) + g), m/s² (gravity removed): what the
+  /// predictive velocity filter integrates.
+  Eigen::Vector3d a_i_raw = Eigen::Vector3d::Zero();
 
   /// Pose covariance in ROS order (x, y, z, rot_x, rot_y, rot_z), rotation in the world frame.
   Eigen::Matrix<double, 6, 6> pose_covariance = Eigen::Matrix<double, 6, 6>::Zero();

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/so3.hpp"
+#include "flight/sparse_propagation.hpp"
 
 namespace frlio::flight {
 
@@ -38,7 +39,9 @@ bool finite_state(const core::NavState& x) {
 }  // namespace
 
 ForwardPropagator::ForwardPropagator(const FlightParams& params, const core::ImuNoiseParams& noise)
-    : params_(params), noise_(noise), filter_(params.alpha, params.pose_filter) {
+    : params_(params),
+      noise_(noise),
+      filter_(params.alpha, params.pose_filter, params.velocity_filter) {
   params_.validate();
 }
 
@@ -68,6 +71,7 @@ AnchorDecision ForwardPropagator::set_anchor(const core::NavState& corrected,
     return decision;
   }
   const bool had_anchor = has_anchor_;
+  const int64_t previous_correction_ns = last_correction_ns_;
   const core::NavState before = current_;
   anchor_ = corrected;
   anchor_P_ = covariance;
@@ -76,7 +80,7 @@ AnchorDecision ForwardPropagator::set_anchor(const core::NavState& corrected,
   decision.pose_taken = true;
   ++counters_.anchors_taken;
 
-  if (params_.mode == PropagationMode::kIntegrated) {
+  if (params_.propagation == PropagationMode::kIntegrated) {
     reintegrate_from_anchor();
   } else {
     current_ = anchor_;
@@ -85,12 +89,17 @@ AnchorDecision ForwardPropagator::set_anchor(const core::NavState& corrected,
   // A discontinuity: compare with what was being output just before, at the same time.
   if (pending_reset_) {
     decision.reset = true;
-  } else if (had_anchor && params_.mode == PropagationMode::kIntegrated &&
+  } else if (had_anchor && params_.snap_after_gap_s > 0.0 &&
+             (corrected.t_ns - previous_correction_ns) * kNsToS > params_.snap_after_gap_s) {
+    // The first correction after dead reckoning: pass it through instead of smoothing it in, so
+    // the output is back on the estimator at this scan; a consumer sees the jump as a reset.
+    decision.reset = true;
+  } else if (had_anchor && params_.propagation == PropagationMode::kIntegrated &&
              before.t_ns == current_.t_ns) {
     const double jump_m = (before.p_w_i - current_.p_w_i).norm();
     const double jump_rad = core::so3::log(before.R_w_i.transpose() * current_.R_w_i).norm();
     decision.reset = jump_m > params_.reset_jump_m || jump_rad > params_.reset_jump_rad;
-  } else if (had_anchor && params_.mode == PropagationMode::kSingleStep) {
+  } else if (had_anchor && params_.propagation == PropagationMode::kSingleStep) {
     const double jump_m = (before.p_w_i - anchor_.p_w_i).norm() -
                           before.v_w.norm() * std::abs((anchor_.t_ns - before.t_ns) * kNsToS);
     decision.reset = jump_m > params_.reset_jump_m;
@@ -120,7 +129,7 @@ void ForwardPropagator::step_integrated(const core::ImuSample& prev, const core:
   const double dt_s = (cur.t_ns - current_.t_ns) * kNsToS;
   if (dt_s <= 0.0) return;
   const core::ImuInput u = core::midpoint_input(prev, cur, normaliser_);
-  core::propagate_with_covariance(current_, current_P_, u, dt_s, noise_);
+  propagate_with_covariance_sparse(current_, current_P_, u, dt_s, noise_);
   current_.t_ns = cur.t_ns;  // exact sample time (no rounding drift)
 }
 
@@ -150,7 +159,7 @@ std::optional<FlightOutput> ForwardPropagator::on_imu(const core::ImuSample& sam
   const double age_s = (sample.t_ns - anchor_.t_ns) * kNsToS;
   core::NavState x;
   core::StateMatrix P;
-  if (params_.mode == PropagationMode::kIntegrated) {
+  if (params_.propagation == PropagationMode::kIntegrated) {
     step_integrated(prev ? *prev : sample, sample);  // no earlier sample: hold this one
     x = current_;
     P = current_P_;
@@ -210,20 +219,25 @@ FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const
   out.v_w_raw = x.v_w;
   out.v_i_raw = R.transpose() * x.v_w;
   out.omega_i_raw = sample.gyro_rad_s - x.b_g;
+  out.a_i_raw = normaliser_.to_m_s2(sample.acc_raw) - x.b_a + R.transpose() * x.g_w;
 
-  // Pose covariance: position, and the right-perturbation attitude error rotated to world.
-  Eigen::Matrix<double, 6, core::kStateDim> J_pose =
-      Eigen::Matrix<double, 6, core::kStateDim>::Zero();
-  J_pose.block<3, 3>(0, core::kIdxP).setIdentity();
-  J_pose.block<3, 3>(3, core::kIdxR) = R;
-  out.pose_covariance = J_pose * P * J_pose.transpose();
-  // Twist covariance: δv_i = Rᵀδv + [v_i]× δθ, δω = −δb_g + gyro white noise.
-  Eigen::Matrix<double, 6, core::kStateDim> J_twist =
-      Eigen::Matrix<double, 6, core::kStateDim>::Zero();
-  J_twist.block<3, 3>(0, core::kIdxV) = R.transpose();
-  J_twist.block<3, 3>(0, core::kIdxR) = core::so3::hat(out.v_i_raw);
-  J_twist.block<3, 3>(3, core::kIdxBg) = -Eigen::Matrix3d::Identity();
-  out.twist_covariance = J_twist * P * J_twist.transpose();
+  // Pose covariance: position, and the right-perturbation attitude error rotated to world:
+  // J = diag(I, R) on the (p, R) block (the only columns it touches).
+  Eigen::Matrix<double, 6, 6> J_pose = Eigen::Matrix<double, 6, 6>::Identity();
+  J_pose.block<3, 3>(3, 3) = R;
+  static_assert(core::kIdxP == 0 && core::kIdxR == 3, "p, R expected at 0-5");
+  out.pose_covariance.noalias() = J_pose * P.topLeftCorner<6, 6>() * J_pose.transpose();
+  // Twist covariance: δv_i = Rᵀδv + [v_i]× δθ, δω = −δb_g + gyro white noise; J touches only the
+  // R, v, b_g columns, so it is applied to that 9×9 block of P.
+  constexpr int kCols[3] = {core::kIdxR, core::kIdxV, core::kIdxBg};
+  Eigen::Matrix<double, 9, 9> S;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) S.block<3, 3>(3 * a, 3 * b) = P.block<3, 3>(kCols[a], kCols[b]);
+  Eigen::Matrix<double, 6, 9> J_twist = Eigen::Matrix<double, 6, 9>::Zero();
+  J_twist.block<3, 3>(0, 0) = core::so3::hat(out.v_i_raw);
+  J_twist.block<3, 3>(0, 3) = R.transpose();
+  J_twist.block<3, 3>(3, 6) = -Eigen::Matrix3d::Identity();
+  out.twist_covariance.noalias() = J_twist * S * J_twist.transpose();
   out.twist_covariance.block<3, 3>(3, 3) += params_.gyr_cov * Eigen::Matrix3d::Identity();
 
   // Health from the age of the last correction.

@@ -83,12 +83,8 @@ float sq_dist(const P3& a, const Eigen::Vector3f& q) {
 float box_sq_dist(const Node& n, const Eigen::Vector3f& q) {
   float d2 = 0.0f;
   for (int a = 0; a < 3; ++a) {
-    float d = 0.0f;
-    if (q[a] < n.lo[a]) {
-      d = n.lo[a] - q[a];
-    } else if (q[a] > n.hi[a]) {
-      d = q[a] - n.hi[a];
-    }
+    // At most one of the two is positive (lo <= hi); branch-free.
+    const float d = std::max(n.lo[a] - q[a], 0.0f) + std::max(q[a] - n.hi[a], 0.0f);
     d2 += d * d;
   }
   return d2;
@@ -586,29 +582,31 @@ struct IkdTree::Impl {
     collect_if(n.right, below, pred, out);
   }
 
+  /// Depth-first, near side of the split first. A subtree is skipped when its AABB (or, before
+  /// touching the far child at all, the split plane) is farther than max_d2 or, with a full heap,
+  /// not closer than the current k-th distance. Both bounds never exceed the float distance of
+  /// any point behind them (float subtraction and squaring are monotone), so pruning is exact.
   void knn(std::uint32_t idx, Op inherited, const Eigen::Vector3f& q, float max_d2,
            KnnHeap& heap) const {
     const Node& n = nodes[idx];
     if (reader_subtree_empty(n, inherited)) return;
+    const float d_box = box_sq_dist(n, q);
+    if (d_box > max_d2 || (heap.full() && d_box >= heap.worst())) return;
     if (reader_point_valid(n, inherited)) {
       const float d2 = sq_dist(n.p, q);
       if (d2 <= max_d2) heap.offer(d2, idx);
     }
     const Op below = compose(n.pending(), inherited);
-    float dl = std::numeric_limits<float>::infinity();
-    float dr = dl;
-    if (n.left != kNil) dl = box_sq_dist(nodes[n.left], q);
-    if (n.right != kNil) dr = box_sq_dist(nodes[n.right], q);
-    const bool left_first = dl <= dr;
-    const std::uint32_t first = left_first ? n.left : n.right;
-    const std::uint32_t second = left_first ? n.right : n.left;
-    const float d_first = left_first ? dl : dr;
-    const float d_second = left_first ? dr : dl;
-    if (first != kNil && d_first <= max_d2 && !(heap.full() && d_first >= heap.worst())) {
-      knn(first, below, q, max_d2, heap);
-    }
-    if (second != kNil && d_second <= max_d2 && !(heap.full() && d_second >= heap.worst())) {
-      knn(second, below, q, max_d2, heap);
+    const float diff = q[n.axis] - n.p[n.axis];
+    // Left holds coordinates <= the split, right >= it (insert: < goes left; build: nth_element).
+    const std::uint32_t near = diff < 0.0f ? n.left : n.right;
+    const std::uint32_t far = diff < 0.0f ? n.right : n.left;
+    if (near != kNil) knn(near, below, q, max_d2, heap);
+    if (far != kNil) {
+      const float d_plane = diff * diff;
+      if (d_plane <= max_d2 && !(heap.full() && d_plane >= heap.worst())) {
+        knn(far, below, q, max_d2, heap);
+      }
     }
   }
 

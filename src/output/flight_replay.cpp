@@ -1,6 +1,7 @@
 // run_flight_replay: wiring of BagSource → runtime → RecordingSink.
 #include "output/flight_replay.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -19,12 +20,7 @@ runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
   p.mode = config.publish.mode == io::PublishMode::kScanRate ? runtime::OutputMode::kScanRate
                                                              : runtime::OutputMode::kImuRate;
   p.path_rate_hz = config.publish.path_rate_hz;
-  p.flight.mode = config.flight.propagation == io::PropagationMode::kSingleStep
-                      ? flight::PropagationMode::kSingleStep
-                      : flight::PropagationMode::kIntegrated;
-  p.flight.chain_after_s = config.flight.chain_after_s;
-  p.flight.alpha = config.flight.alpha;
-  p.flight.imu_only_horizon_s = config.flight.imu_only_horizon_s;
+  p.flight = config.flight;  // the config section is the flight layer's own struct
   p.flight.gyr_cov = config.estimator.imu_noise.gyr_cov;
   p.flight.acc_cov = config.estimator.imu_noise.acc_cov;
   return p;
@@ -36,6 +32,7 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   runtime::RuntimeParams params = runtime_params(cfg);
   params.imu_thread_fifo = options.imu_thread_fifo;
   params.imu_thread_cpu = options.imu_thread_cpu;
+  params.imu_spin_window_ns = options.imu_spin_window_ns;
   pipeline::BagSource source(options.bag_path, cfg.common.lid_topic, cfg.common.imu_topic,
                              pipeline::point_time_policy(cfg.preprocess));
   RecordingOptions rec_options;
@@ -49,9 +46,21 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   if (options.realtime) {
     runtime::FlightRuntime rt(pipeline_params, params, sink);
     rt.start();
-    runtime::play_bag(source, rt, options.rate, options.progress);
+    runtime::PlayerOptions player_options;
+    player_options.rate = options.rate;
+    player_options.spin_tail_ns = options.player_spin_tail_ns;
+    player_options.fifo = options.player_fifo;
+    player_options.progress = options.progress;
+    const runtime::PlayerStats player = runtime::play_bag(source, rt, player_options);
     rt.stop();
     report = rt.report();
+    char note[200];
+    std::snprintf(note, sizeof(note),
+                  "player%s: %lld messages, %.1f %% pushed > 50 µs late, max %.2f ms late; ",
+                  player.fifo ? " (SCHED_FIFO)" : "", static_cast<long long>(player.messages),
+                  100.0 * player.late_fraction, player.max_lateness_ms);
+    report.notes += note;
+    if (!player.notes.empty()) report.notes += player.notes + "; ";
   } else {
     runtime::DeterministicRuntime rt(pipeline_params, params, sink);
     pipeline::SourceMessage msg;

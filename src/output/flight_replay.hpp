@@ -18,8 +18,12 @@ struct FlightReplayOptions {
   bool realtime = false;  ///< play at recorded timing into the threaded runtime
   double rate = 1.0;      ///< realtime speed factor
   bool record_clouds = true;
-  bool imu_thread_fifo = false;  ///< realtime: SCHED_FIFO for the IMU thread (needs privileges)
-  int imu_thread_cpu = -1;       ///< realtime: pin the IMU thread to this CPU
+  bool imu_thread_fifo = false;    ///< realtime: SCHED_FIFO for the IMU thread (needs privileges)
+  int imu_thread_cpu = -1;         ///< realtime: pin the IMU thread to this CPU
+  int64_t imu_spin_window_ns = 0;  ///< realtime: IMU thread polls ± this around arrivals
+  int64_t player_spin_tail_ns = 200'000;  ///< realtime: the player polls this long before a due
+                                          ///< message instead of sleeping
+  bool player_fifo = false;  ///< realtime: the player thread under SCHED_FIFO (a sensor's clock)
   std::function<void(double)> progress;
 };
 

@@ -17,6 +17,8 @@ namespace frlio::output {
 
 RecordingSink::RecordingSink(const RecordingOptions& options)
     : options_(options), wall_origin_ns_(runtime::wall_now_ns()) {
+  // 5.5 min at 200 Hz allocated up front (address space; pages are touched as used); longer runs
+  // add chunks without copying what is recorded.
   odometry_.reserve(1 << 16);
   odometry_wall_ns_.reserve(1 << 16);
 }
@@ -49,7 +51,8 @@ void RecordingSink::write(const std::string& dir) const {
   // IMU-rate (or scan-rate) odometry as TUM and CSV.
   {
     io::TumWriter tum(dir + "/odometry.tum");
-    for (const auto& o : odometry_) tum.write(o.t_ns, o.p_w_i, o.q_w_i);
+    for (std::size_t k = 0; k < odometry_.size(); ++k)
+      tum.write(odometry_[k].t_ns, odometry_[k].p_w_i, odometry_[k].q_w_i);
     tum.close();
   }
   {
@@ -90,7 +93,17 @@ void RecordingSink::write(const std::string& dir) const {
                                         "var_wz",
                                         "health",
                                         "correction_age_s",
-                                        "reset_counter"};
+                                        "reset_counter",
+                                        "x_raw",
+                                        "y_raw",
+                                        "z_raw",
+                                        "qx_raw",
+                                        "qy_raw",
+                                        "qz_raw",
+                                        "qw_raw",
+                                        "ax_raw",
+                                        "ay_raw",
+                                        "az_raw"};
     if (options_.wall_times) columns.push_back("recv_t");  // wall time only means something live
     io::CsvWriter csv(dir + "/odometry.csv", columns);
     std::vector<double> row;
@@ -135,7 +148,17 @@ void RecordingSink::write(const std::string& dir) const {
              tc(5, 5),
              static_cast<double>(o.health),
              o.correction_age_s,
-             static_cast<double>(o.reset_counter)};
+             static_cast<double>(o.reset_counter),
+             o.p_w_i_raw.x(),
+             o.p_w_i_raw.y(),
+             o.p_w_i_raw.z(),
+             o.q_w_i_raw.x(),
+             o.q_w_i_raw.y(),
+             o.q_w_i_raw.z(),
+             o.q_w_i_raw.w(),
+             o.a_i_raw.x(),
+             o.a_i_raw.y(),
+             o.a_i_raw.z()};
       if (options_.wall_times) row.push_back(odometry_wall_ns_[k] * 1e-9);
       csv.write_row(row);
     }

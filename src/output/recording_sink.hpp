@@ -1,4 +1,4 @@
-// An OutputSink that records a run in memory (cheap on the IMU thread: a vector push) and writes
+// An OutputSink that records a run in memory (cheap on the IMU thread: a chunked append) and writes
 // it afterwards: IMU-rate TUM and CSV, scan-rate TUM, and an MCAP bag (/odom, /path, /tf,
 // /cloud_registered) that Foxglove opens.
 #pragma once
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "output/ros_messages.hpp"
+#include "runtime/chunked_vector.hpp"
 #include "runtime/output_sink.hpp"
 
 namespace frlio::output {
@@ -32,7 +33,9 @@ class RecordingSink : public runtime::OutputSink {
   /// Call after the runtime stopped. Throws io::FileError / io::BagError.
   void write(const std::string& dir) const;
 
-  [[nodiscard]] const std::vector<flight::FlightOutput>& odometry() const { return odometry_; }
+  [[nodiscard]] const runtime::ChunkedVector<flight::FlightOutput>& odometry() const {
+    return odometry_;
+  }
 
  private:
   struct Cloud {
@@ -41,9 +44,10 @@ class RecordingSink : public runtime::OutputSink {
   };
   RecordingOptions options_;
   int64_t wall_origin_ns_ = 0;
-  // Each vector has one writer thread (odometry: IMU or mapping; paths: path; scans: mapping).
-  std::vector<flight::FlightOutput> odometry_;
-  std::vector<int64_t> odometry_wall_ns_;
+  // Each container has one writer thread (odometry: IMU or mapping; paths: path; scans: mapping).
+  // The IMU-rate ones are chunked: appending never reallocates on the IMU thread.
+  runtime::ChunkedVector<flight::FlightOutput> odometry_;
+  runtime::ChunkedVector<int64_t> odometry_wall_ns_;
   std::vector<runtime::PathPose> path_poses_;  ///< the pose each /path message appended
   std::vector<core::NavState> scan_states_;
   std::vector<Cloud> clouds_;

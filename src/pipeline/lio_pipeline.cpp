@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <utility>
 
+#include <time.h>
+
 namespace frlio::pipeline {
 namespace {
 
@@ -14,6 +16,12 @@ constexpr int64_t kTimeSyncThresholdNs = 1'000'000'000;  // FAST-LIO: clocks dif
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 bool finite(const core::ImuSample& s) {
@@ -160,7 +168,9 @@ void LioPipeline::on_assembled(std::vector<core::AssembledScan>& scans) {
     p.info.packets = a.packets;
     p.info.missing_ns = a.missing_ns;
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0_ms = thread_cpu_ms();
     p.info.preprocess = preprocessor_.process(a.scan, p.scan);
+    p.info.preprocess_cpu_ms = thread_cpu_ms() - cpu0_ms;
     p.info.preprocess_ms = ms_since(t0);
     pending_.push_back(std::move(p));
     if (static_cast<int>(pending_.size()) > params_.sync.max_pending_scans) {

@@ -60,9 +60,10 @@ struct ScanOutput {
   int packets = 0;
   int64_t missing_ns = 0;
   core::PreprocessStats preprocess;
-  double preprocess_ms = 0;  ///< wall time of the preprocessor
-  int imu_samples_fed = 0;   ///< IMU samples handed to the estimator for this scan
-  core::ScanResult result;   ///< estimator output (state at end_ns when has_state(status))
+  double preprocess_ms = 0;      ///< wall time of the preprocessor
+  double preprocess_cpu_ms = 0;  ///< thread CPU time of the preprocessor
+  int imu_samples_fed = 0;       ///< IMU samples handed to the estimator for this scan
+  core::ScanResult result;       ///< estimator output (state at end_ns when has_state(status))
 };
 
 /// Counters over the pipeline's life.

@@ -53,7 +53,8 @@ const std::vector<std::string> kCsvColumns = {
     "converged",     "min_eig_position", "min_eig_rotation",
     "preprocess_ms", "propagate_ms",     "deskew_ms",
     "update_ms",     "map_ms",           "total_ms",
-    "map_points",    "imu_samples"};
+    "map_points",    "imu_samples",      "downsample_ms",
+    "cpu_ms"};
 
 }  // namespace
 
@@ -83,7 +84,7 @@ ReplaySummary run_replay(const ReplayOptions& options) {
 
   ReplaySummary s;
   s.lidar_type = source.lidar_type_name();
-  std::vector<double> total, pre, deskew, update, map;
+  std::vector<double> total, cpu, pre, deskew, down, update, map;
   std::vector<double> row(kCsvColumns.size());
   pipeline.set_scan_observer([&](const ScanOutput& o) {
     const core::ScanResult& r = o.result;
@@ -108,11 +109,15 @@ ReplaySummary run_replay(const ReplayOptions& options) {
            tm.map_us * 1e-3,
            total_ms,
            static_cast<double>(r.map_points),
-           static_cast<double>(o.imu_samples_fed)};
+           static_cast<double>(o.imu_samples_fed),
+           tm.downsample_us * 1e-3,
+           o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3};
     csv.write_row(row);
     total.push_back(total_ms);
+    cpu.push_back(o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3);
     pre.push_back(o.preprocess_ms);
     deskew.push_back(tm.deskew_us * 1e-3);
+    down.push_back(tm.downsample_us * 1e-3);
     update.push_back(tm.update_us * 1e-3);
     map.push_back(tm.map_us * 1e-3);
     if (r.status == core::ScanStatus::kOk || r.status == core::ScanStatus::kDegraded) ++s.updated;
@@ -161,7 +166,9 @@ ReplaySummary run_replay(const ReplayOptions& options) {
   }
   s.total_ms = summarise(total);
   s.preprocess_ms = summarise(pre);
+  s.cpu_ms = summarise(cpu);
   s.deskew_ms = summarise(deskew);
+  s.downsample_ms = summarise(down);
   s.update_ms = summarise(update);
   s.map_ms = summarise(map);
   s.pipeline = pipeline.stats();
@@ -186,7 +193,7 @@ std::string format_summary(const ReplaySummary& s) {
     out += buf;
   };
   auto timing = [&](const char* name, const TimingSummary& t) {
-    line("  %-11s mean %7.2f  p50 %7.2f  p90 %7.2f  p99 %7.2f  max %7.2f ms\n", name, t.mean, t.p50,
+    line("  %-12s mean %7.2f  p50 %7.2f  p90 %7.2f  p99 %7.2f  max %7.2f ms\n", name, t.mean, t.p50,
          t.p90, t.p99, t.max);
   };
   line("replay: %lld scans (%s), %lld updated, %lld degraded, %lld failures, %lld poses\n",
@@ -198,7 +205,9 @@ std::string format_summary(const ReplaySummary& s) {
   out += "\n";
   timing("per scan", s.total_ms);
   timing("preprocess", s.preprocess_ms);
+  timing("per scan cpu", s.cpu_ms);
   timing("deskew", s.deskew_ms);
+  timing("downsample", s.downsample_ms);
   timing("search+upd", s.update_ms);
   timing("map update", s.map_ms);
   line("  data %.2f s in %.2f s wall: real-time factor %.2fx\n", s.data_s, s.wall_s,

@@ -33,8 +33,9 @@ struct ReplaySummary {
   int64_t poses_written = 0;
   int64_t map_points = 0;
   std::vector<std::pair<std::string, int64_t>> status_counts;  ///< non-zero, by name
-  TimingSummary total_ms;                                      ///< preprocess + estimator, per scan
-  TimingSummary preprocess_ms, deskew_ms, update_ms, map_ms;
+  TimingSummary total_ms;  ///< preprocess + estimator, per scan (wall)
+  TimingSummary cpu_ms;    ///< the same, thread CPU time
+  TimingSummary preprocess_ms, deskew_ms, downsample_ms, update_ms, map_ms;  ///< wall
   double wall_s = 0;           ///< whole replay incl. reading and writing
   double data_s = 0;           ///< bag duration
   double realtime_factor = 0;  ///< data_s / wall_s (> 1: faster than real time)

@@ -16,10 +16,32 @@ struct PlayerStats {
   int64_t messages = 0;
   double wall_s = 0;
   double max_lateness_ms = 0;  ///< how far behind schedule a push happened (player load)
+  double late_fraction = 0;    ///< share of messages pushed more than 50 µs after they were due
+  bool fifo = false;           ///< ran under SCHED_FIFO
+  std::string notes;           ///< e.g. "player SCHED_FIFO not permitted"
+};
+
+struct PlayerOptions {
+  double rate = 1.0;  ///< speed factor (1 = real time), > 0
+  /// Each message is slept for until this long before it is due, then polled for (0 = sleep
+  /// only; sleep_until alone overshoots by 50-100 µs, more under load).
+  int64_t spin_tail_ns = 200'000;
+  /// Run the player under SCHED_FIFO (below the IMU thread) while playing, so other load cannot
+  /// delay it: it then stands in for a sensor's hardware clock. A refusal is reported in
+  /// PlayerStats::notes.
+  bool fifo = false;
+  std::function<void(double)> progress;  ///< gets the fraction read now and then
 };
 
 /// Plays `source` into `runtime` on the calling thread (run it on its own thread for a live-like
-/// setup). rate > 0: speed factor (1 = real time). `progress` gets the fraction read now and then.
+/// setup). Timing like a sensor's clock: the bag is read ahead on a helper thread (disk and
+/// decoding never delay a push), the thread's timer slack is 1 µs while playing (default 50 µs),
+/// plus the options above; the thread's timer slack and scheduling are restored after.
+/// `progress` is called on the reader thread.
+PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
+                     const PlayerOptions& options);
+
+/// The same with default options (sleep then poll the last 200 µs, normal priority).
 PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime, double rate,
                      const std::function<void(double)>& progress = nullptr);
 

@@ -1,6 +1,7 @@
 // A bounded multi-producer queue with a drop counter: sources never block on a slow consumer.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -26,6 +27,7 @@ class BoundedQueue {
       }
       items_.push_back(std::move(value));
       ++pushed_;
+      size_hint_.store(items_.size(), std::memory_order_release);
     }
     cv_.notify_one();
   }
@@ -34,10 +36,18 @@ class BoundedQueue {
   std::optional<T> pop_for(std::chrono::microseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait_for(lock, timeout, [&] { return !items_.empty() || closed_; });
-    if (items_.empty()) return std::nullopt;
-    T value = std::move(items_.front());
-    items_.pop_front();
-    return value;
+    return pop_locked();
+  }
+
+  /// An element if one is queued, without waiting.
+  std::optional<T> try_pop() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pop_locked();
+  }
+
+  /// Lock-free hint that an element may be queued (for a consumer polling without the lock).
+  [[nodiscard]] bool maybe_has_items() const {
+    return size_hint_.load(std::memory_order_acquire) > 0;
   }
 
   /// Wakes every waiter; pushes after close are still accepted (drained by consumers).
@@ -67,6 +77,14 @@ class BoundedQueue {
   }
 
  private:
+  std::optional<T> pop_locked() {
+    if (items_.empty()) return std::nullopt;
+    T value = std::move(items_.front());
+    items_.pop_front();
+    size_hint_.store(items_.size(), std::memory_order_release);
+    return value;
+  }
+
   const std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
@@ -74,6 +92,7 @@ class BoundedQueue {
   bool closed_ = false;
   uint64_t dropped_ = 0;
   uint64_t pushed_ = 0;
+  std::atomic<std::size_t> size_hint_{0};
 };
 
 }  // namespace frlio::runtime

@@ -86,6 +86,7 @@ RunReport DeterministicRuntime::report() const {
   r.paths_published = paths_;
   r.scan_total = scan_total_.summary();
   r.propagator = propagator_.counters();
+  r.resets = propagator_.reset_counter();
   r.pipeline = pipeline_->stats();
   r.wall_s = wall_s_;
   r.peak_rss_kb = peak_rss_kb();

@@ -9,6 +9,15 @@
 
 namespace frlio::runtime {
 
+namespace {
+// Spin-wait hint: lets the sibling hyper-thread run and saves power while polling.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+}  // namespace
+
 int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -27,7 +36,10 @@ FlightRuntime::FlightRuntime(const pipeline::PipelineParams& pipeline_params,
       // half a period, so tick jitter never skips a tick (at the full period it skipped ~40 %).
       path_(2.0 * params.path_rate_hz, params.path_max_poses) {
   pipeline_->set_scan_observer([this](const pipeline::ScanOutput& scan) { on_scan(scan); });
+  // 5.5 min at 200 Hz pre-allocated; longer runs add chunks (never a copy) on the IMU thread.
   imu_to_publish_.reserve(1 << 16);
+  imu_wait_.reserve(1 << 16);
+  imu_processing_.reserve(1 << 16);
   publish_interval_.reserve(1 << 16);
 }
 
@@ -82,31 +94,93 @@ void FlightRuntime::configure_imu_thread() {
   }
 }
 
+void FlightRuntime::learn_arrival_schedule(int64_t arrival_wall_ns) {
+  // Period: EMA of the arrival intervals (gaps longer than 3 periods ignored). Phase: the schedule
+  // follows on-time (or early) arrivals but not a late one, so one late sample does not move the
+  // next poll window off the following on-time sample; three late ones in a row re-lock it.
+  if (last_arrival_wall_ns_ != 0) {
+    const auto dt = static_cast<double>(arrival_wall_ns - last_arrival_wall_ns_);
+    if (arrival_period_ns_ <= 0) {
+      arrival_period_ns_ = dt;
+    } else if (dt > 0 && dt < 3.0 * arrival_period_ns_) {
+      arrival_period_ns_ += 0.05 * (dt - arrival_period_ns_);
+    }
+  }
+  last_arrival_wall_ns_ = arrival_wall_ns;
+  const int64_t predicted_ns = scheduled_arrival_ns_ + static_cast<int64_t>(arrival_period_ns_);
+  if (scheduled_arrival_ns_ == 0 || arrival_wall_ns <= predicted_ns + params_.imu_spin_window_ns ||
+      ++late_in_a_row_ >= 3) {
+    scheduled_arrival_ns_ = arrival_wall_ns;
+    late_in_a_row_ = 0;
+  } else {
+    scheduled_arrival_ns_ = predicted_ns;
+  }
+}
+
+std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
+  constexpr auto kIdleWait = std::chrono::milliseconds(50);
+  if (params_.imu_spin_window_ns <= 0 || arrival_period_ns_ <= 0) {
+    return imu_queue_.pop_for(kIdleWait);
+  }
+  if (auto item = imu_queue_.try_pop()) return item;
+  const int64_t due_ns = scheduled_arrival_ns_ + static_cast<int64_t>(arrival_period_ns_);
+  const int64_t poll_from_ns = due_ns - params_.imu_spin_window_ns;
+  const int64_t now_ns = wall_now_ns();
+  if (now_ns < poll_from_ns) {
+    // Early samples still wake us (the blocking path); otherwise we wake shortly before `due`.
+    if (auto item = imu_queue_.pop_for(std::chrono::microseconds((poll_from_ns - now_ns) / 1000)))
+      return item;
+  }
+  const int64_t poll_until_ns = due_ns + params_.imu_spin_window_ns;
+  while (wall_now_ns() < poll_until_ns) {
+    if (imu_queue_.maybe_has_items()) {
+      if (auto item = imu_queue_.try_pop()) {
+        ++polled_;
+        return item;
+      }
+    }
+    cpu_relax();
+  }
+  return imu_queue_.pop_for(kIdleWait);  // late or missing sample: block again
+}
+
 void FlightRuntime::imu_loop() {
   uint64_t anchor_version = 0;
   while (true) {
-    std::optional<TimedImu> item = imu_queue_.pop_for(std::chrono::milliseconds(50));
+    std::optional<TimedImu> item = next_imu();
     if (!item) {
       if (imu_queue_.closed_and_empty()) break;
       continue;
     }
-    mapping_queue_.push(MappingMessage{item->sample});
-    if (params_.mode != OutputMode::kImuRate) continue;
+    learn_arrival_schedule(item->arrival_wall_ns);
+    if (params_.mode != OutputMode::kImuRate) {
+      mapping_queue_.push(MappingMessage{item->sample});
+      continue;
+    }
+    const int64_t taken_wall_ns = wall_now_ns();
+    imu_wait_.record_ns(taken_wall_ns - item->arrival_wall_ns);
     if (auto anchor = anchors_.take_if_newer(anchor_version)) {
       propagator_.set_anchor(anchor->state, anchor->covariance, anchor->normaliser);
       anchor_handover_.record_ns(wall_now_ns() - anchor->ready_wall_ns);
     }
     if (propagator_.has_anchor()) ++imu_after_anchor_;
     std::optional<flight::FlightOutput> out = propagator_.on_imu(item->sample);
-    if (!out) continue;
-    sink_.on_odometry(*out);
-    const int64_t now = wall_now_ns();
-    imu_to_publish_.record_ns(now - item->arrival_wall_ns);
-    if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);
-    last_publish_wall_ns_ = now;
-    ++outputs_;
-    std::lock_guard<std::mutex> lock(latest_mutex_);
-    latest_pose_ = PathPose{out->t_ns, out->p_w_i, out->q_w_i};
+    if (out) {
+      sink_.on_odometry(*out);
+      const int64_t now = wall_now_ns();
+      imu_to_publish_.record_ns(now - item->arrival_wall_ns);
+      imu_processing_.record_ns(now - taken_wall_ns);
+      if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);
+      last_publish_wall_ns_ = now;
+      ++outputs_;
+    }
+    // After publishing: the hand-over to mapping may wake that thread (a futex call), which the
+    // output need not wait for; the anchor it produces is µs-insensitive.
+    mapping_queue_.push(MappingMessage{item->sample});
+    if (out) {
+      std::lock_guard<std::mutex> lock(latest_mutex_);
+      latest_pose_ = PathPose{out->t_ns, out->p_w_i, out->q_w_i};
+    }
   }
   imu_done_.store(true);
 }
@@ -183,15 +257,19 @@ RunReport FlightRuntime::report() const {
   r.mapping_queue_dropped = mapping_queue_.dropped();
   r.paths_published = paths_;
   r.imu_to_publish = imu_to_publish_.summary();
+  r.imu_wait = imu_wait_.summary();
+  r.imu_processing = imu_processing_.summary();
   r.publish_interval = publish_interval_.summary();
   r.anchor_handover = anchor_handover_.summary();
   r.scan_total = scan_total_.summary();
   r.propagator = propagator_.counters();
+  r.resets = propagator_.reset_counter();
   r.pipeline = pipeline_->stats();
   r.wall_s = wall_s_;
   r.peak_rss_kb = peak_rss_kb();
   r.imu_thread_pinned = pinned_;
   r.imu_thread_fifo = fifo_;
+  r.imu_polled = polled_;
   r.notes = notes_;
   return r;
 }

@@ -26,9 +26,9 @@ namespace frlio::runtime {
 /// Threads and what they touch:
 ///  - source threads call push_imu / push_lidar (a queue push: a short lock, never blocked by
 ///    processing);
-///  - the IMU thread forwards each sample to the mapping queue, takes a new anchor if one was
-///    published (version check without a lock, a sub-µs copy under one), propagates and calls
-///    OutputSink::on_odometry;
+///  - the IMU thread takes a new anchor if one was
+///    published (version check without a lock, a sub-µs copy under one), propagates, calls
+///    OutputSink::on_odometry, and then forwards the sample to the mapping queue;
 ///  - the mapping thread owns the LioPipeline: accumulation, preprocessing (outside any lock
 ///    shared with the IMU path), the IMU/LiDAR sync and the IESKF; it publishes anchors;
 ///  - the path thread appends the newest pose at path_rate_hz and calls OutputSink::on_path.
@@ -58,6 +58,10 @@ class FlightRuntime {
   using MappingMessage = std::variant<core::ImuSample, core::LidarPacket>;
 
   void imu_loop();
+  /// The next sample (blocking, or sleep-then-poll around its expected arrival); nothing when the
+  /// queue is closed and drained, or after an idle timeout.
+  std::optional<TimedImu> next_imu();
+  void learn_arrival_schedule(int64_t arrival_wall_ns);
   void mapping_loop();
   void path_loop();
   void on_scan(const pipeline::ScanOutput& scan);
@@ -80,7 +84,13 @@ class FlightRuntime {
 
   // Measurements (each written by one thread, read after join).
   LatencyHistogram imu_to_publish_, publish_interval_, anchor_handover_, scan_total_;
+  LatencyHistogram imu_wait_, imu_processing_;  // arrival → taken, taken → published
   int64_t last_publish_wall_ns_ = 0;
+  int64_t last_arrival_wall_ns_ = 0;  // IMU thread: arrival-period estimate for the poll window
+  double arrival_period_ns_ = 0;
+  int64_t scheduled_arrival_ns_ = 0;  // where the last sample should have arrived
+  int late_in_a_row_ = 0;
+  uint64_t polled_ = 0;  // samples taken while polling (not woken from a blocking wait)
   uint64_t imu_after_anchor_ = 0;
   uint64_t outputs_ = 0;
   uint64_t paths_ = 0;

@@ -20,7 +20,7 @@ LatencySummary LatencyHistogram::summary() const {
   LatencySummary s;
   s.count = samples_ns_.size();
   if (samples_ns_.empty()) return s;
-  std::vector<int64_t> sorted = samples_ns_;
+  std::vector<int64_t> sorted = samples_ns_.to_vector();
   std::sort(sorted.begin(), sorted.end());
   double sum = 0, sum_sq = 0;
   for (int64_t v : sorted) {
@@ -41,8 +41,8 @@ LatencySummary LatencyHistogram::summary() const {
 std::vector<uint64_t> LatencyHistogram::bins(double bin_us, double max_us) const {
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(max_us / bin_us)));
   std::vector<uint64_t> counts(n + 1, 0);
-  for (int64_t v : samples_ns_) {
-    const double us = static_cast<double>(v) * 1e-3;
+  for (std::size_t k = 0; k < samples_ns_.size(); ++k) {
+    const double us = static_cast<double>(samples_ns_[k]) * 1e-3;
     const auto b = us < 0 ? 0 : std::min(n, static_cast<std::size_t>(us / bin_us));
     ++counts[b];
   }

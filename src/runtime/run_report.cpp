@@ -48,13 +48,21 @@ std::string to_markdown(const RunReport& r) {
   os << "| anchors taken / guarded / chains | " << r.propagator.anchors_taken << " / "
      << r.propagator.anchors_guarded << " / " << r.propagator.chains << " |\n";
   os << "| scans processed | " << r.pipeline.scans_processed << " |\n";
+  os << "| output resets (reset counter) | " << r.resets << " |\n";
   os << "| wall time (s) | " << r.wall_s << " |\n";
   os << "| peak RSS (MB) | " << r.peak_rss_kb / 1024.0 << " |\n";
+  if (r.threaded) {
+    os << "| IMU thread: SCHED_FIFO / pinned / samples taken by polling | "
+       << (r.imu_thread_fifo ? "yes" : "no") << " / " << (r.imu_thread_pinned ? "yes" : "no")
+       << " / " << r.imu_polled << " |\n";
+  }
   if (!r.notes.empty()) os << "| notes | " << r.notes << " |\n";
   os << "\n| distribution (µs) | n | mean | σ | p50 | p99 | p99.9 | max |\n"
         "|---|---|---|---|---|---|---|---|\n";
   if (r.threaded) {
     os << latency_row("IMU arrival → publish", r.imu_to_publish);
+    os << latency_row("  of which arrival → taken (wake-up)", r.imu_wait);
+    os << latency_row("  of which taken → published (processing)", r.imu_processing);
     os << latency_row("wall inter-publish interval", r.publish_interval);
     os << latency_row("anchor hand-over", r.anchor_handover);
   }
@@ -75,8 +83,14 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"anchors_guarded\": " << r.propagator.anchors_guarded
      << ",\n  \"chains\": " << r.propagator.chains
      << ",\n  \"scans_processed\": " << r.pipeline.scans_processed
-     << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb
+     << ",\n  \"resets\": " << r.resets
+     << ",\n  \"imu_thread_fifo\": " << (r.imu_thread_fifo ? "true" : "false")
+     << ",\n  \"imu_thread_pinned\": " << (r.imu_thread_pinned ? "true" : "false")
+     << ",\n  \"imu_polled\": " << r.imu_polled << ",\n  \"wall_s\": " << r.wall_s
+     << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb
      << ",\n  \"imu_to_publish\": " << latency_json(r.imu_to_publish)
+     << ",\n  \"imu_wait\": " << latency_json(r.imu_wait)
+     << ",\n  \"imu_processing\": " << latency_json(r.imu_processing)
      << ",\n  \"publish_interval\": " << latency_json(r.publish_interval)
      << ",\n  \"anchor_handover\": " << latency_json(r.anchor_handover)
      << ",\n  \"scan_total\": " << latency_json(r.scan_total) << "\n}\n";

@@ -20,16 +20,20 @@ struct RunReport {
   uint64_t mapping_queue_dropped = 0;
   uint64_t paths_published = 0;
   LatencySummary imu_to_publish;    ///< IMU arrival → sink returned (threaded runs)
+  LatencySummary imu_wait;          ///< its first part: arrival → taken by the IMU thread
+  LatencySummary imu_processing;    ///< its second part: taken → sink returned
   LatencySummary publish_interval;  ///< wall time between consecutive publishes
   LatencySummary anchor_handover;   ///< mapping thread publish → IMU thread take
   LatencySummary scan_total;        ///< per-scan processing (preprocess + estimator)
   flight::PropagatorCounters propagator;
+  uint32_t resets = 0;  ///< the propagator's reset counter at the end (discontinuities published)
   pipeline::PipelineStats pipeline;
   double wall_s = 0;
   long peak_rss_kb = 0;
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
-  std::string notes;  ///< e.g. "SCHED_FIFO not permitted"
+  uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_spin_window_ns > 0)
+  std::string notes;        ///< e.g. "SCHED_FIFO not permitted"
 };
 
 /// Markdown table of the report.

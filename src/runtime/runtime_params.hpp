@@ -23,6 +23,11 @@ struct RuntimeParams {
   std::size_t mapping_queue_capacity = 20'000;  ///< IMU + LiDAR messages waiting for mapping
   int imu_thread_cpu = -1;                      ///< >= 0: pin the IMU thread to this CPU
   bool imu_thread_fifo = false;  ///< try SCHED_FIFO for the IMU thread (needs privileges)
+  /// > 0: the IMU thread sleeps until this long before the next sample is due (from the measured
+  /// arrival period) and then polls the queue until this long after it, instead of blocking: a
+  /// blocked thread's wake-up costs tens of µs (futex + scheduler, more in a VM). CPU cost about
+  /// 2 · window / period of one core (8 % at 200 µs and 200 Hz). 0 = always block.
+  int64_t imu_spin_window_ns = 0;
   /// Deterministic runtime: an anchor becomes usable this long after max(scan end, the IMU time
   /// that completed the scan) — a modelled processing latency, so results are reproducible.
   int64_t modelled_latency_ns = 20'000'000;

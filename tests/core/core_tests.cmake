@@ -8,12 +8,13 @@ frlio_add_gtest(frlio_core_tests
     ${_d}/point_to_plane_test.cpp
     ${_d}/deskew_test.cpp
     ${_d}/registration_test.cpp
+    ${_d}/neighbour_reuse_test.cpp
     ${_d}/estimator_test.cpp
     ${_d}/synthetic.cpp
   LIBS frlio_core frlio_map)
 if(TARGET frlio_sim)
   frlio_add_gtest(frlio_core_sim_tests
     SOURCES ${_d}/estimator_sim_test.cpp
-    LIBS frlio_core frlio_map frlio_sim
+    LIBS frlio_core frlio_core_input frlio_map frlio_sim frlio_io_config
     TIMEOUT 300)
 endif()

@@ -1,6 +1,14 @@
-// End-to-end: a simulated Mid-360 flight (frlio::sim, arena, figure-eight, IMU in g with noise,
-// bias and rotor vibration, 1 cm-class range noise) through the Estimator; ATE after a least-
-// squares rigid alignment computed here (Kabsch on positions).
+// End-to-end: a simulated Mid-360 flight (frlio::sim, arena, figure-eight, IMU in g with noise and
+// bias, 2 cm range noise) through the Preprocessor and the Estimator with the shipped default
+// config (config/mid360.yaml); ATE after a least-squares rigid alignment computed here (Kabsch on
+// positions, the whole trajectory).
+//
+// History: this test used to run EstimatorParams' built-in defaults (FAST-LIO's outdoor 0.5 m
+// scan and map voxels) and got 0.56 m ATE. In the 6 × 6 m arena 0.5 m map voxels leave a few
+// points per wall and pillar, so the 5 nearest neighbours (up to √5 m away) straddle corners and
+// the plane fits are wrong; the default config's 0.2 m voxels are what the Mid-360 indoors needs.
+// Same flight, same code, 0.5 m voxels and no decimation: 31 cm ATE through `frlio replay`; the
+// default config: 2.3 cm.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +21,8 @@
 #include <Eigen/SVD>
 
 #include "core/estimator.hpp"
+#include "core/input/preprocessor.hpp"
+#include "io/config/config_yaml.hpp"
 #include "sim/flight.hpp"
 
 namespace frlio::core {
@@ -51,21 +61,21 @@ Ate ate(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector
   return a;
 }
 
-void run_arena_figure8(bool vibration);
-
-// KNOWN FAILURE, disabled until fixed (reported): with vibration off the estimator runs (179 ok,
-// 9 degraded of 200 scans) but ATE RMSE is 0.56 m, max 1.35 m against the bound 0.10 m; the
-// cause (time/frame convention against frlio::sim or a real divergence) is not yet found.
-// With vibration on, the static-init motion check (raw-sample spread) refuses init throughout.
-TEST(EstimatorSim, DISABLED_ArenaFigureEightAccuracyNoVibration) {
-  run_arena_figure8(false);
-}
-// Known gap (see docs/estimator.md): needs a vibration-robust init motion check.
-TEST(EstimatorSim, DISABLED_ArenaFigureEightAccuracyWithVibration) {
-  run_arena_figure8(true);
+io::FrlioConfig default_config() {
+  const io::ConfigLoadResult r =
+      io::load_config_file(std::string(FRLIO_SOURCE_DIR) + "/config/mid360.yaml");
+  EXPECT_TRUE(r.ok());
+  return r.config;
 }
 
-void run_arena_figure8(bool vibration) {
+struct FlightOutcome {
+  int ok = 0, degraded = 0, other = 0;
+  Ate ate;
+};
+
+// Whole 10 Hz scans (no accumulator) → Preprocessor → Estimator, IMU fed up to each scan end and
+// one sample past it, as Estimator::process_scan asks.
+FlightOutcome run_arena_figure8(bool vibration) {
   sim::FlightConfig fc;
   fc.imu.vibration = vibration;
   fc.scene = "arena";
@@ -74,46 +84,41 @@ void run_arena_figure8(bool vibration) {
   fc.seed = 3;
   fc.lidar_message_rate_hz = 10.0;  // whole scans
   const sim::SimulatedFlight flight = sim::simulate(fc);
-  ASSERT_FALSE(flight.lidar.empty());
+  EXPECT_FALSE(flight.lidar.empty());
 
-  EstimatorParams p;  // defaults (0.5 m voxels, FAST-LIO covariances)
-  p.det_range_m = 30.0;
-  p.cube_side_length_m = 100.0;
+  const io::FrlioConfig cfg = default_config();
+  EstimatorParams p = cfg.estimator;
+  // The simulated mount is the datasheet's, as in the config; take it from the truth anyway.
   p.extrinsic.t_i_l_m = flight.truth->T_i_l().translation();
   p.extrinsic.R_i_l = flight.truth->T_i_l().rotation();
   Estimator e(p);
+  const Preprocessor pre(cfg.preprocess);
 
   std::vector<ImuSample> imu = flight.imu;
   std::sort(imu.begin(), imu.end(),
             [](const ImuSample& a, const ImuSample& b) { return a.t_ns < b.t_ns; });
   std::size_t ni = 0;
   std::vector<Eigen::Vector3d> est, truth;
-  int ok = 0, degraded = 0, other = 0;
-  std::vector<double> total_us;
+  FlightOutcome o;
   ScanResult r;
   std::array<int, 16> status_count{};
+  LidarScan raw, scan;
   for (std::size_t k = 0; k < flight.lidar.size(); ++k) {
-    LidarScan scan;
-    scan.start_ns = flight.lidar_windows[k].start_ns;
-    scan.end_ns = flight.lidar_windows[k].end_ns;
-    for (const LidarPoint& pt : flight.lidar[k].points) {
-      const double r2 = double(pt.x_m) * pt.x_m + double(pt.y_m) * pt.y_m + double(pt.z_m) * pt.z_m;
-      if (r2 > 0.25) scan.points.push_back(pt);  // blind 0.5 m (the preprocessor's job)
-    }
-    std::stable_sort(scan.points.begin(), scan.points.end(),
-                     [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; });
+    raw.start_ns = flight.lidar_windows[k].start_ns;
+    raw.end_ns = flight.lidar_windows[k].end_ns;
+    raw.points = flight.lidar[k].points;
+    (void)pre.process(raw, scan);
     while (ni < imu.size() && imu[ni].t_ns <= scan.end_ns) e.add_imu(imu[ni++]);
     if (ni < imu.size()) e.add_imu(imu[ni++]);
     e.process_scan(scan, r);
     ++status_count[static_cast<int>(r.status)];
     if (r.status == ScanStatus::kOk || r.status == ScanStatus::kDegraded) {
-      (r.status == ScanStatus::kOk ? ok : degraded)++;
+      (r.status == ScanStatus::kOk ? o.ok : o.degraded)++;
       est.push_back(r.state.p_w_i);
       truth.push_back(flight.truth->at(r.state.t_ns).p_w_i);
-      total_us.push_back(r.timings.total_us);
     } else if (has_state(r.status) && r.status != ScanStatus::kMapInitialised &&
                r.status != ScanStatus::kInitialised) {
-      ++other;
+      ++o.other;
     }
   }
   for (int s = 0; s < 11; ++s) {
@@ -121,18 +126,35 @@ void run_arena_figure8(bool vibration) {
       std::printf("status %s: %d\n", std::string(to_string(ScanStatus(s))).c_str(),
                   status_count[s]);
   }
-  const Ate a = ate(est, truth);
-  std::sort(total_us.begin(), total_us.end());
-  const double median_ms = total_us.empty() ? 0 : 1e-3 * total_us[total_us.size() / 2];
-  ::testing::Test::RecordProperty("ate_rmse_mm", static_cast<int>(a.rmse_m * 1000));
+  o.ate = ate(est, truth);
   std::printf(
-      "sim arena figure8 20 s: %d ok, %d degraded, %d other; ATE RMSE %.4f m, max %.4f m; "
-      "per-scan median %.2f ms (wall)\n",
-      ok, degraded, other, a.rmse_m, a.max_m, median_ms);
-  EXPECT_GT(ok + degraded, 150);  // ~200 scans, minus init
-  EXPECT_EQ(other, 0);
-  EXPECT_LT(a.rmse_m, 0.10);
-  EXPECT_LT(a.max_m, 0.25);
+      "sim arena figure8 20 s (vibration %s): %d ok, %d degraded, %d other; ATE RMSE %.4f m, "
+      "max %.4f m\n",
+      vibration ? "on" : "off", o.ok, o.degraded, o.other, o.ate.rmse_m, o.ate.max_m);
+  ::testing::Test::RecordProperty("ate_rmse_mm", static_cast<int>(o.ate.rmse_m * 1000));
+  return o;
+}
+
+// Measured on this flight (whole-trajectory alignment): 1.78 cm RMSE / 4.8 cm max without
+// vibration, 1.98 cm / 5.4 cm with it (issue target: 2 cm). The bounds (3 cm, 8 cm) leave room for
+// compiler/platform rounding differences, and still catch the 0.5 m-voxel failure (0.3-0.56 m) or
+// a divergence; the accuracy table (scripts/accuracy_table.sh) tracks the last centimetre.
+TEST(EstimatorSim, ArenaFigureEightAccuracyNoVibration) {
+  const FlightOutcome o = run_arena_figure8(false);
+  EXPECT_GT(o.ok + o.degraded, 180);  // 200 scans minus the 1 s init, the init and map scans
+  EXPECT_EQ(o.other, 0);
+  EXPECT_LT(o.ate.rmse_m, 0.03);
+  EXPECT_LT(o.ate.max_m, 0.08);
+}
+
+// Rotor vibration (117-256 Hz, aliased) from power-up: the init motion check on 0.1 s block means
+// accepts it, and the estimate stays as accurate.
+TEST(EstimatorSim, ArenaFigureEightAccuracyWithVibration) {
+  const FlightOutcome o = run_arena_figure8(true);
+  EXPECT_GT(o.ok + o.degraded, 180);
+  EXPECT_EQ(o.other, 0);
+  EXPECT_LT(o.ate.rmse_m, 0.03);
+  EXPECT_LT(o.ate.max_m, 0.08);
 }
 
 }  // namespace

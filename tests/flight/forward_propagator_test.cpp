@@ -2,6 +2,8 @@
 #include "flight/forward_propagator.hpp"
 
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -27,7 +29,7 @@ core::StateMatrix small_covariance() {
 
 FlightParams params_for(PropagationMode mode) {
   FlightParams p;
-  p.mode = mode;
+  p.propagation = mode;
   p.alpha = 1.0;  // analytic checks on the raw = filtered values
   return p;
 }
@@ -225,6 +227,51 @@ TEST(ForwardPropagator, LargeAnchorJumpBumpsResetCounter) {
       prop.on_imu(sample(21 * kPeriodNs, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kG)));
   ASSERT_TRUE(out);
   EXPECT_EQ(out->reset_counter, 1u);
+}
+
+// Hover with corrections every 0.1 s, then `gap_s` without any, then a correction 10 cm away.
+// Returns the distance of the published (filtered) position from the raw one `samples_after`
+// samples after that correction, and the reset counter then.
+std::pair<double, uint32_t> offset_after_dropout(bool snap, double gap_s, int samples_after) {
+  FlightParams p;  // the defaults: α = 0.05, predictive filters
+  if (!snap) p.snap_after_gap_s = 0.0;
+  ForwardPropagator prop(p, {});
+  const Eigen::Vector3d f_hover(0, 0, kG);
+  int k = 0;
+  auto run_until = [&](int last) {
+    std::optional<FlightOutput> out;
+    for (; k <= last; ++k)
+      out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), f_hover));
+    return out;
+  };
+  for (int scan = 0; scan < 10; ++scan) {
+    prop.set_anchor(anchor_at(scan * 20 * kPeriodNs), small_covariance(), core::AccelNormaliser());
+    run_until(scan * 20 + 19);
+  }
+  const int gap_samples = static_cast<int>(gap_s / 0.005);
+  run_until(k + gap_samples);
+  core::NavState fix = anchor_at((k - 1) * kPeriodNs);
+  fix.p_w_i = Eigen::Vector3d(0.1, 0, 0);
+  prop.set_anchor(fix, small_covariance(), core::AccelNormaliser());
+  const std::optional<FlightOutput> out = run_until(k + samples_after - 1);
+  return {(out->p_w_i - out->p_w_i_raw).norm(), out->reset_counter};
+}
+
+TEST(ForwardPropagator, FirstCorrectionAfterADropoutIsPublishedAtOnce) {
+  // After 1.5 s of dead reckoning the first correction is passed through: the very next output is
+  // on the estimator's state (and flagged by the reset counter), not ~0.3 s later.
+  const auto [offset_snap, resets_snap] = offset_after_dropout(true, 1.5, 1);
+  EXPECT_LT(offset_snap, 1e-9);
+  EXPECT_EQ(resets_snap, 1u);
+  // Without the snap the EMA/SLERP blends the 10 cm in over (1−α)/α samples: after 2 scans
+  // (40 samples) 0.95^40 of it is still there.
+  const auto [offset_blend, resets_blend] = offset_after_dropout(false, 1.5, 40);
+  EXPECT_NEAR(offset_blend, 0.1 * std::pow(0.95, 40), 2e-3);
+  EXPECT_EQ(resets_blend, 0u);
+  // A correction during normal operation (no IMU-only stretch) is still smoothed.
+  const auto [offset_normal, resets_normal] = offset_after_dropout(true, 0.1, 1);
+  EXPECT_GT(offset_normal, 0.05);
+  EXPECT_EQ(resets_normal, 0u);
 }
 
 TEST(ForwardPropagator, BadSamplesNeverProduceNaNOrBackwardTime) {

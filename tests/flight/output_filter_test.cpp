@@ -16,17 +16,70 @@ TEST(EmaCutoff, MatchesThePaperAt200Hz) {
 }
 
 TEST(OutputFilter, EmaStepResponseIsGeometric) {
-  OutputFilter filter(0.05, PoseFilterMode::kPaper);
-  FlightOutput out;
-  filter.apply(out, 0.005);  // initialises on zero
-  out.v_i_raw = Eigen::Vector3d(1.0, -2.0, 0.5);
-  for (int n = 1; n <= 40; ++n) {
-    filter.apply(out, 0.005);
-    const double expected = 1.0 - std::pow(0.95, n);
-    EXPECT_NEAR(out.v_i.x(), expected, 1e-12);
-    EXPECT_NEAR(out.v_i.y(), -2.0 * expected, 1e-12);
-    EXPECT_NEAR(out.v_i.z(), 0.5 * expected, 1e-12);
+  // A velocity step the IMU does not explain (a correction jump: no acceleration measured) is
+  // smoothed identically by the paper's EMA and the predictive filter.
+  for (VelocityFilterMode mode : {VelocityFilterMode::kPaper, VelocityFilterMode::kPredictive}) {
+    OutputFilter filter(0.05, PoseFilterMode::kPaper, mode);
+    FlightOutput out;
+    filter.apply(out, 0.005);  // initialises on zero
+    out.v_i_raw = Eigen::Vector3d(1.0, -2.0, 0.5);
+    for (int n = 1; n <= 40; ++n) {
+      filter.apply(out, 0.005);
+      const double expected = 1.0 - std::pow(0.95, n);
+      EXPECT_NEAR(out.v_i.x(), expected, 1e-12);
+      EXPECT_NEAR(out.v_i.y(), -2.0 * expected, 1e-12);
+      EXPECT_NEAR(out.v_i.z(), 0.5 * expected, 1e-12);
+    }
   }
+}
+
+TEST(OutputFilter, PredictiveVelocityHasNoLagUnderAcceleration) {
+  // Constant body acceleration 2 m/s² along x, raw velocity exactly consistent with it: the
+  // predictive filter follows with no lag; the paper's EMA lags by (1−α)/α samples of it.
+  OutputFilter predictive(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPredictive);
+  OutputFilter paper(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPaper);
+  const double dt = 0.005, a = 2.0;
+  double max_err_pred = 0, lag_paper = 0;
+  for (int k = 0; k < 400; ++k) {
+    FlightOutput out;
+    out.v_i_raw = Eigen::Vector3d(a * k * dt, 0, 0);
+    out.a_i_raw = Eigen::Vector3d(a, 0, 0);
+    out.p_w_i_raw = Eigen::Vector3d(0.5 * a * (k * dt) * (k * dt), 0, 0);
+    FlightOutput out_paper = out;
+    predictive.apply(out, dt);
+    paper.apply(out_paper, dt);
+    max_err_pred = std::max(max_err_pred, (out.v_i - out.v_i_raw).norm());
+    lag_paper = (out_paper.v_i - out_paper.v_i_raw).norm();
+  }
+  EXPECT_LT(max_err_pred, 1e-9);
+  EXPECT_NEAR(lag_paper, 19 * a * dt, 1e-3);  // 0.19 m/s behind
+}
+
+TEST(OutputFilter, PredictiveVelocityFollowsBodyRotation) {
+  // Constant world velocity seen from a body yawing at 1 rad/s: v_i rotates (dv_i/dt = −ω × v_i
+  // with no acceleration). The paper's EMA lags the rotating vector; the prediction follows it.
+  OutputFilter predictive(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPredictive);
+  OutputFilter paper(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPaper);
+  const double dt = 0.005, yaw_rate = 1.0;
+  const Eigen::Vector3d v_w(1.5, 0, 0);
+  double max_err_pred = 0, max_err_paper = 0;
+  for (int k = 0; k < 800; ++k) {
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(yaw_rate * k * dt, Eigen::Vector3d::UnitZ()).matrix();
+    FlightOutput out;
+    out.v_i_raw = R.transpose() * v_w;
+    out.omega_i_raw = Eigen::Vector3d(0, 0, yaw_rate);
+    out.q_w_i_raw = Eigen::Quaterniond(R);
+    FlightOutput out_paper = out;
+    predictive.apply(out, dt);
+    paper.apply(out_paper, dt);
+    if (k > 200) {
+      max_err_pred = std::max(max_err_pred, (out.v_i - out.v_i_raw).norm());
+      max_err_paper = std::max(max_err_paper, (out_paper.v_i - out_paper.v_i_raw).norm());
+    }
+  }
+  EXPECT_LT(max_err_pred, 2e-3);  // first-order prediction: O(ω²|v|dt/α)
+  EXPECT_GT(max_err_paper, 0.1);  // ≈ |v| · ω · 95 ms
 }
 
 TEST(OutputFilter, AlphaOnePassesThrough) {

@@ -1,10 +1,15 @@
-// BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange.
+// BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange, ChunkedVector, the IMU thread's
+// polling wait.
+#include <chrono>
+#include <cstdint>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "runtime/anchor_exchange.hpp"
 #include "runtime/bounded_queue.hpp"
+#include "runtime/chunked_vector.hpp"
+#include "runtime/flight_runtime.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/path_builder.hpp"
 
@@ -42,6 +47,62 @@ TEST(BoundedQueue, ProducerConsumerLosesNothingBelowCapacity) {
   producer.join();
   EXPECT_EQ(expected, 50000);
   EXPECT_EQ(q.dropped(), 0u);
+}
+
+TEST(BoundedQueue, TryPopAndTheLockFreeHint) {
+  BoundedQueue<int> q(4);
+  EXPECT_FALSE(q.maybe_has_items());
+  EXPECT_FALSE(q.try_pop());
+  q.push(7);
+  EXPECT_TRUE(q.maybe_has_items());
+  EXPECT_EQ(*q.try_pop(), 7);
+  EXPECT_FALSE(q.maybe_has_items());
+}
+
+TEST(ChunkedVector, AppendsWithoutMovingWhatIsStored) {
+  ChunkedVector<Eigen::Matrix<double, 6, 6>> v(100);  // small chunks: many chunk boundaries
+  v.push_back(Eigen::Matrix<double, 6, 6>::Identity());
+  const auto* first = &v[0];
+  for (int k = 1; k < 10'000; ++k) v.push_back(Eigen::Matrix<double, 6, 6>::Constant(k));
+  EXPECT_EQ(&v[0], first);  // a std::vector would have reallocated ~14 times
+  ASSERT_EQ(v.size(), 10'000u);
+  EXPECT_EQ(v[0], (Eigen::Matrix<double, 6, 6>::Identity()));
+  EXPECT_EQ(v[9'999](5, 5), 9'999.0);
+  EXPECT_EQ(v[4'321](0, 3), 4'321.0);
+  const auto copy = v.to_vector();
+  ASSERT_EQ(copy.size(), v.size());
+  EXPECT_EQ(copy[1'234], v[1'234]);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&v[5'000]) % alignof(Eigen::Matrix<double, 6, 6>), 0u);
+  v.clear();
+  EXPECT_TRUE(v.empty());
+}
+
+TEST(FlightRuntime, PollingWaitTakesSamplesArrivingAtASteadyRate) {
+  // No LiDAR (no anchor, no odometry): only the IMU thread's wait is exercised. Samples every
+  // 2 ms, poll window ± 0.5 ms: after the period is learnt, samples are taken by polling.
+  struct NullSink : OutputSink {
+    void on_odometry(const flight::FlightOutput&) override {}
+  } sink;
+  RuntimeParams params;
+  params.imu_spin_window_ns = 500'000;
+  FlightRuntime rt(pipeline::PipelineParams{}, params, sink);
+  rt.start();
+  auto next = std::chrono::steady_clock::now();
+  constexpr int kSamples = 150;
+  for (int k = 0; k < kSamples; ++k) {
+    next += std::chrono::milliseconds(2);
+    std::this_thread::sleep_until(next);
+    core::ImuSample s;
+    s.t_ns = (k + 1) * 2'000'000LL;
+    s.acc_raw = Eigen::Vector3d(0, 0, 9.81);
+    rt.push_imu(s);
+  }
+  rt.stop();
+  const RunReport r = rt.report();
+  EXPECT_EQ(r.imu_samples, static_cast<uint64_t>(kSamples));
+  EXPECT_EQ(r.imu_queue_dropped, 0u);
+  EXPECT_GT(r.imu_polled, 0u);  // load can make single samples late; most are polled
+  EXPECT_LE(r.imu_polled, static_cast<uint64_t>(kSamples));
 }
 
 TEST(LatencyHistogram, NearestRankPercentiles) {

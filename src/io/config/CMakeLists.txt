@@ -7,5 +7,5 @@ configure_file(default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_frlio_default_cfg})
 frlio_add_library(frlio_io_config
   SOURCES frlio_config.cpp config_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp
-  PUBLIC_DEPS frlio_core frlio_core_input
+  PUBLIC_DEPS frlio_core frlio_core_input frlio_flight
   DEPS yaml-cpp)

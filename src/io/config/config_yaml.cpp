@@ -43,6 +43,11 @@ constexpr std::pair<const char*, PublishMode> kPublishModes[] = {
     {"imu_rate", PublishMode::kImuRate}, {"scan_rate", PublishMode::kScanRate}};
 constexpr std::pair<const char*, PropagationMode> kPropagationModes[] = {
     {"single_step", PropagationMode::kSingleStep}, {"integrated", PropagationMode::kIntegrated}};
+constexpr std::pair<const char*, flight::PoseFilterMode> kPoseFilterModes[] = {
+    {"paper", flight::PoseFilterMode::kPaper}, {"predictive", flight::PoseFilterMode::kPredictive}};
+constexpr std::pair<const char*, flight::VelocityFilterMode> kVelocityFilterModes[] = {
+    {"paper", flight::VelocityFilterMode::kPaper},
+    {"predictive", flight::VelocityFilterMode::kPredictive}};
 
 template <class E>
 std::string enum_name(EnumNames<E> names, E v) {
@@ -315,8 +320,10 @@ void read_sync(SectionReader r, FrlioConfig& c) {
   r.finish();
 }
 
-void read_publish(SectionReader r, FrlioConfig& c) {
+/// Returns whether the file set publish.vel_filter_alpha (fr-lio's name for flight.alpha).
+bool read_publish(SectionReader r, FrlioConfig& c) {
   PublishParams& p = c.publish;
+  const bool vel_filter_alpha_given = r.take("vel_filter_alpha").IsDefined();
   r.get_enum("mode", p.mode, EnumNames<PublishMode>(kPublishModes), false);
   r.get("path_rate_hz", p.path_rate_hz);
   r.get("vel_filter_alpha", p.vel_filter_alpha);
@@ -327,14 +334,27 @@ void read_publish(SectionReader r, FrlioConfig& c) {
   r.get("odom_frame", p.odom_frame);
   r.get("body_frame", p.body_frame);
   r.finish(&c.extra);
+  return vel_filter_alpha_given;
 }
 
-void read_flight(SectionReader r, FrlioConfig& c) {
+/// The flight layer's struct, every key; a fr-lio file's publish.vel_filter_alpha becomes
+/// flight.alpha unless the flight section sets alpha itself.
+void read_flight(SectionReader r, FrlioConfig& c, bool vel_filter_alpha_given) {
   FlightParams& f = c.flight;
   r.get_enum("propagation", f.propagation, EnumNames<PropagationMode>(kPropagationModes), false);
   r.get("chain_after_s", f.chain_after_s);
+  const bool alpha_given = r.take("alpha").IsDefined();
+  if (vel_filter_alpha_given && !alpha_given) f.alpha = c.publish.vel_filter_alpha;
   r.get("alpha", f.alpha);
+  r.get_enum("pose_filter", f.pose_filter, EnumNames<flight::PoseFilterMode>(kPoseFilterModes),
+             false);
+  r.get_enum("velocity_filter", f.velocity_filter,
+             EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), false);
+  r.get("snap_after_gap_s", f.snap_after_gap_s);
+  r.get("corrected_max_age_s", f.corrected_max_age_s);
   r.get("imu_only_horizon_s", f.imu_only_horizon_s);
+  r.get("reset_jump_m", f.reset_jump_m);
+  r.get("reset_jump_rad", f.reset_jump_rad);
   r.finish(&c.extra);
 }
 
@@ -433,8 +453,9 @@ ConfigLoadResult load_config_string(const std::string& yaml, const std::string& 
       read_initial_cov(SectionReader(top.take("initial_cov"), "initial_cov", result), c);
       read_accumulator(SectionReader(top.take("accumulator"), "accumulator", result), c);
       read_sync(SectionReader(top.take("sync"), "sync", result), c);
-      read_publish(SectionReader(top.take("publish"), "publish", result), c);
-      read_flight(SectionReader(top.take("flight"), "flight", result), c);
+      const bool vel_filter_alpha_given =
+          read_publish(SectionReader(top.take("publish"), "publish", result), c);
+      read_flight(SectionReader(top.take("flight"), "flight", result), c, vel_filter_alpha_given);
       read_pcd_save(SectionReader(top.take("pcd_save"), "pcd_save", result), c);
       top.finish();
     } catch (const YAML::Exception& e) {  // e.g. a non-scalar map key
@@ -596,7 +617,15 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("propagation", enum_name(EnumNames<PropagationMode>(kPropagationModes), f.propagation));
   w.kv("chain_after_s", number(f.chain_after_s));
   w.kv("alpha", number(f.alpha));
+  w.kv("pose_filter",
+       enum_name(EnumNames<flight::PoseFilterMode>(kPoseFilterModes), f.pose_filter));
+  w.kv("velocity_filter",
+       enum_name(EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), f.velocity_filter));
+  w.kv("snap_after_gap_s", number(f.snap_after_gap_s));
+  w.kv("corrected_max_age_s", number(f.corrected_max_age_s));
   w.kv("imu_only_horizon_s", number(f.imu_only_horizon_s));
+  w.kv("reset_jump_m", number(f.reset_jump_m));
+  w.kv("reset_jump_rad", number(f.reset_jump_rad));
   for (const auto& [key, value] : flight_extra)
     w.kv(quoted(key), quoted(value), "unknown key, passed through");
 

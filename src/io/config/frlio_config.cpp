@@ -137,10 +137,8 @@ std::vector<std::string> FrlioConfig::validate() const {
   c.require(!publish.body_frame.empty() && publish.body_frame != publish.odom_frame,
             "publish.body_frame", "must be non-empty and differ from publish.odom_frame");
 
-  c.positive(flight.chain_after_s, "flight.chain_after_s");
-  c.require(std::isfinite(flight.alpha) && flight.alpha > 0.0 && flight.alpha <= 1.0,
-            "flight.alpha", "must be in (0, 1]");
-  c.positive(flight.imu_only_horizon_s, "flight.imu_only_horizon_s");
+  // The flight layer's own checks (one struct, one validation), each naming its key.
+  for (std::string& problem : flight.problems()) errors.push_back(std::move(problem));
 
   c.require(pcd_save.interval == -1 || pcd_save.interval >= 1, "pcd_save.interval",
             "must be -1 (one file) or >= 1");

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "flight/flight_params.hpp"
+
 namespace frlio::io {
 
 /// publish.mode: odometry at IMU rate (flight-ready) or once per scan (FAST-LIO baseline).
@@ -12,8 +14,10 @@ enum class PublishMode { kImuRate, kScanRate };
 /// Section `publish` (FAST-LIO keys plus the output rate choice).
 struct PublishParams {
   PublishMode mode = PublishMode::kImuRate;
-  double path_rate_hz = 10.0;           ///< path poses appended at this rate
-  double vel_filter_alpha = 1.0;        ///< EMA factor on the published twist (1 = no filtering)
+  double path_rate_hz = 10.0;  ///< path poses appended at this rate
+  /// fr-lio's name for the twist EMA factor: read for config compatibility and used as flight.alpha
+  /// only when the file's `flight` section does not set `alpha` (flight.alpha wins otherwise).
+  double vel_filter_alpha = 1.0;
   bool path_en = true;                  ///< FAST-LIO publish.path_en
   bool scan_publish_en = true;          ///< FAST-LIO publish.scan_publish_en
   bool dense_publish_en = true;         ///< FAST-LIO publish.dense_publish_en
@@ -22,16 +26,10 @@ struct PublishParams {
   std::string body_frame = "imu_link";  ///< child_frame_id (the IMU origin)
 };
 
-/// flight.propagation: fr-lio's one-sample zero-order hold, or integrating every buffered sample.
-enum class PropagationMode { kSingleStep, kIntegrated };
-
-/// Section `flight` (ours): the IMU-rate forward propagator.
-struct FlightParams {
-  PropagationMode propagation = PropagationMode::kIntegrated;
-  double chain_after_s = 0.5;       ///< kSingleStep: re-anchor after this long without a correction
-  double alpha = 0.05;              ///< smoothing factor of the correction blend / EMA
-  double imu_only_horizon_s = 1.0;  ///< IMU-only output beyond this age is flagged invalid
-};
+/// Section `flight` (ours): the flight layer's own parameter struct, parsed here and consumed as is
+/// (one struct, one parse). Its validate() names each key.
+using PropagationMode = flight::PropagationMode;
+using FlightParams = flight::FlightParams;
 
 /// Section `pcd_save` (FAST-LIO keys; the replay command writes the map when enabled).
 struct PcdSaveParams {

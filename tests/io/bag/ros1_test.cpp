@@ -185,7 +185,8 @@ TEST(Ros1Bag, TruncatedAndCorruptFilesGiveErrorsNotCrashes) {
       BagMessageView m;
       uint64_t n = 0;
       while (r->next(m)) ++n;
-      // librosbag needs the index at the end: a cut file either fails at open or loses its tail.
+      // librosbag needs the index at the end: a cut file is read by the linear scan (its prefix,
+      // with issues) or, when nothing is readable, fails at open.
       EXPECT_TRUE(n < 50434u || !r->issues().empty()) << cut;
     } catch (const BagError& e) {
       EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();

@@ -1,0 +1,91 @@
+// The runtime's outputs on DDS as a ROS 2 node publishes them: /odom (nav_msgs/Odometry at IMU
+// rate, body twist, covariances, child_frame_id = body), /tf (odom → body), /path (10 Hz),
+// /cloud_registered (one PointCloud2 per scan) and optionally PX4's
+// /fmu/in/vehicle_visual_odometry. Each topic is written from one runtime thread only.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "dds/participant.hpp"
+#include "dds/publisher.hpp"
+#include "dds/px4_conversion.hpp"
+#include "node/arrival_log.hpp"
+#include "output/ros_messages.hpp"
+#include "runtime/latency_histogram.hpp"
+#include "runtime/output_sink.hpp"
+
+namespace frlio::node {
+
+struct SinkOptions {
+  output::FrameNames frames;
+  std::string odom_topic = "/odom";
+  std::string tf_topic = "/tf";
+  std::string path_topic = "/path";
+  std::string cloud_topic = "/cloud_registered";
+  bool publish_tf = true;
+  bool publish_path = true;
+  bool publish_cloud = true;
+  bool px4 = false;  ///< also px4_msgs/VehicleOdometry on px4_topic (best effort, as PX4 reads)
+  std::string px4_topic = "/fmu/in/vehicle_visual_odometry";
+  dds::Px4OdometryOptions px4_options;
+};
+
+/// Counters readable from any thread while the runtime runs.
+struct OutputCounters {
+  uint64_t odometry = 0;  ///< /odom samples written
+  uint64_t px4 = 0;
+  uint64_t paths = 0;
+  uint64_t clouds = 0;
+  uint64_t write_errors = 0;  ///< DDS writes that failed (any topic)
+  bool has_output = false;
+  flight::Health health = flight::Health::kInvalid;  ///< of the newest output
+  int64_t last_t_ns = 0;
+  double correction_age_s = 0;
+  uint32_t reset_counter = 0;
+};
+
+class DdsOutputSink : public runtime::OutputSink {
+ public:
+  /// `arrivals` (optional) holds the IMU receive times for the receive → write latency;
+  /// `observer` (optional) also gets every callback, after the DDS write (tests, recording).
+  /// Throws dds::DdsError when a topic cannot be created.
+  DdsOutputSink(dds::Participant& participant, const SinkOptions& options,
+                ArrivalLog* arrivals = nullptr, runtime::OutputSink* observer = nullptr);
+
+  void on_odometry(const flight::FlightOutput& out) override;          // IMU thread
+  void on_path(const std::vector<runtime::PathPose>& poses) override;  // path thread
+  void on_scan(const pipeline::ScanOutput& scan) override;             // mapping thread
+
+  [[nodiscard]] OutputCounters counters() const;
+  /// IMU receive → /odom written latencies since the previous call (ns), for the diagnostics.
+  [[nodiscard]] std::vector<int64_t> take_latency_window();
+  /// The same latency over the whole run; read after the runtime stopped.
+  [[nodiscard]] const runtime::LatencyHistogram& receive_to_write() const {
+    return receive_to_write_;
+  }
+
+ private:
+  void count_write(const dds::PublishResult& r);
+
+  SinkOptions options_;
+  ArrivalLog* arrivals_;
+  runtime::OutputSink* observer_;
+  std::unique_ptr<dds::Publisher> odom_, tf_, path_, cloud_, px4_;
+
+  std::atomic<uint64_t> odometry_{0}, px4_count_{0}, paths_{0}, clouds_{0}, write_errors_{0};
+  mutable std::mutex latest_mutex_;  // newest output's health fields (a few scalars)
+  OutputCounters latest_;
+  std::mutex window_mutex_;
+  std::vector<int64_t> window_ns_;
+  runtime::LatencyHistogram receive_to_write_;  // IMU thread only
+};
+
+/// CLOCK_REALTIME in ns (the clock ROS 2 stamps with; PX4's timestamp base through the agent).
+[[nodiscard]] int64_t system_now_ns();
+
+}  // namespace frlio::node
