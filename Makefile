@@ -26,10 +26,16 @@ test-slow: build
 bench: build
 	bash scripts/run_benchmarks.sh $(BUILD_DIR)
 
-# Builds only the frlio binary (not the tests and benches), then runs the experiments.
-demo: configure
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target frlio
-	bash scripts/demo.sh $(BUILD_DIR)
+# Builds only what the experiments need — the frlio binary without tests, benches, DDS and ROS 1,
+# as a unity build (half the compile time on 2 cores) in its own directory — then runs them.
+DEMO_BUILD_DIR ?= build-demo
+demo: setup
+	@cmake -S . -B $(DEMO_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+	  -DFRLIO_BUILD_TESTS=OFF -DFRLIO_BUILD_BENCH=OFF -DFRLIO_WITH_DDS=OFF -DFRLIO_WITH_ROS1=OFF \
+	  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 $(CMAKE_FLAGS) \
+	  > $(DEMO_BUILD_DIR).configure.log 2>&1 || (cat $(DEMO_BUILD_DIR).configure.log; exit 1)
+	cmake --build $(DEMO_BUILD_DIR) -j $(JOBS) --target frlio
+	bash scripts/demo.sh $(DEMO_BUILD_DIR)
 
 # The estimator's accuracy table (every scene x trajectory x IMU unit x LiDAR rate) into
 # results/accuracy/table.md; ACC_DURATION / ACC_JOBS etc. in scripts/accuracy_table.sh.
@@ -54,4 +60,4 @@ format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD_DIR) build-tsan build-fuzz
+	rm -rf $(BUILD_DIR) $(DEMO_BUILD_DIR) build-tsan build-fuzz

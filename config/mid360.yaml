@@ -61,12 +61,14 @@ sync:
 publish:
   mode: imu_rate                   # imu_rate (flight) | scan_rate (FAST-LIO baseline)
   path_rate_hz: 10.0
-  vel_filter_alpha: 1.0            # 1 = no EMA lag on the twist (the integrator is not noisy)
 
 flight:
   propagation: integrated          # integrated | single_step (fr-lio reference)
   chain_after_s: 0.5
-  alpha: 0.05
+  alpha: 0.05                      # the paper's EMA (f_c = 1.6 Hz at 200 Hz) on what the IMU does not explain
+  velocity_filter: predictive      # predictive: EMA on the IMU-unexplained part (no lag) | paper
+  pose_filter: predictive          # predictive: SLERP/EMA after a gyro-driven prediction | paper
+  snap_after_gap_s: 0.5            # the first correction after a longer gap is published at once
   imu_only_horizon_s: 1.0          # IMU-only output older than this is flagged invalid
 
 pcd_save:

@@ -1,10 +1,10 @@
 // Incremental k-d tree (ikd-Tree operations), hand-written from the description in docs/map.md.
 //
-// Nodes live in one pool (std::vector<Node>, 32-bit child indices, a LIFO free list), 60 bytes
-// each. A write that marks a whole subtree (box delete, downsample delete, restore) records a
-// pending operation at the subtree root; writers push it to the children when they next pass
-// through, readers compose the pending operations of the ancestors on the way down and never
-// mutate. Points disappear physically only when a partial rebuild re-lays their subtree.
+// Nodes live in one pool (std::vector<Node>, 32-bit child indices, a LIFO free list), one
+// 64-byte cache line each. A write that marks a whole subtree (box delete, downsample delete,
+// restore) records a pending operation at the subtree root; writers push it to the children when
+// they next pass through, readers compose the pending operations of the ancestors on the way down
+// and never mutate. Points disappear physically only when a partial rebuild re-lays their subtree.
 #include "map/ikd_tree.hpp"
 
 #include <algorithm>
@@ -38,7 +38,9 @@ constexpr std::uint8_t kPendingMask = 3u << kPendingShift;
 constexpr std::uint8_t kFlagRebuild = 16u;       // re-lay this subtree
 constexpr std::uint8_t kFlagRebuildBelow = 32u;  // some descendant is marked kFlagRebuild
 
-struct Node {
+// One cache line per node: a k-NN visit reads every field, and 60-byte nodes packed back to
+// back would straddle two lines for most nodes.
+struct alignas(64) Node {
   std::array<float, 3> p;   // the point
   std::array<float, 3> lo;  // AABB of the subtree (deleted points included: still a bound)
   std::array<float, 3> hi;
@@ -60,7 +62,7 @@ struct Node {
                                       (static_cast<unsigned>(op) << kPendingShift));
   }
 };
-static_assert(sizeof(Node) <= 64, "keep nodes memory-lean");
+static_assert(sizeof(Node) == 64, "keep nodes memory-lean: one cache line");
 
 using P3 = std::array<float, 3>;
 
@@ -203,42 +205,59 @@ double sq_dist_d(const P3& p, const Eigen::Vector3d& c) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/// Bounded max-heap of (squared distance, node) with an inline buffer for the usual small k.
+/// The k best (squared distance, node) pairs seen so far. For the usual small k a sorted inline
+/// array (insertion is a few moves, worst() a load); beyond that a bounded max-heap. Both keep
+/// the same set: a candidate enters only when strictly closer than the current worst, which is
+/// the largest pair in (distance, node) order.
 class KnnHeap {
  public:
   explicit KnnHeap(std::size_t k) : k_(k) {
     if (k_ > inline_.size()) heap_vec_.reserve(k_);
   }
   bool full() const { return count_ == k_; }
-  float worst() const { return data()[0].first; }
+  /// The k-th distance once full() (cached: read at every visited node).
+  float worst() const { return worst_; }
   void offer(float d2, std::uint32_t idx) {
-    Entry* d = data();
-    if (count_ < k_) {
-      if (k_ > inline_.size())
-        heap_vec_.emplace_back(d2, idx);
-      else
-        inline_[count_] = {d2, idx};
-      ++count_;
-      d = data();
-      std::push_heap(d, d + count_);
-    } else if (d2 < d[0].first) {
-      std::pop_heap(d, d + count_);
-      d[count_ - 1] = {d2, idx};
-      std::push_heap(d, d + count_);
+    if (!(d2 < worst_) && full()) return;
+    if (k_ <= inline_.size()) {
+      offer_sorted(d2, idx);
+    } else {
+      offer_heap(d2, idx);
     }
   }
   std::span<std::pair<float, std::uint32_t>> sorted() {
-    Entry* d = data();
-    std::sort_heap(d, d + count_);
-    return {d, count_};
+    if (k_ <= inline_.size()) return {inline_.data(), count_};
+    std::sort_heap(heap_vec_.begin(), heap_vec_.end());
+    return {heap_vec_.data(), count_};
   }
 
  private:
   using Entry = std::pair<float, std::uint32_t>;
-  Entry* data() { return k_ > inline_.size() ? heap_vec_.data() : inline_.data(); }
-  const Entry* data() const { return k_ > inline_.size() ? heap_vec_.data() : inline_.data(); }
+  void offer_sorted(float d2, std::uint32_t idx) {
+    const Entry e{d2, idx};
+    std::size_t i = full() ? count_ - 1 : count_++;  // a full array drops its last entry
+    while (i > 0 && e < inline_[i - 1]) {
+      inline_[i] = inline_[i - 1];
+      --i;
+    }
+    inline_[i] = e;
+    if (full()) worst_ = inline_[count_ - 1].first;
+  }
+  void offer_heap(float d2, std::uint32_t idx) {
+    if (count_ < k_) {
+      heap_vec_.emplace_back(d2, idx);
+      ++count_;
+      std::push_heap(heap_vec_.begin(), heap_vec_.end());
+    } else {
+      std::pop_heap(heap_vec_.begin(), heap_vec_.end());
+      heap_vec_.back() = {d2, idx};
+      std::push_heap(heap_vec_.begin(), heap_vec_.end());
+    }
+    if (full()) worst_ = heap_vec_.front().first;
+  }
   std::size_t k_;
   std::size_t count_ = 0;
+  float worst_ = std::numeric_limits<float>::infinity();
   std::array<Entry, 16> inline_{};
   std::vector<Entry> heap_vec_;
 };
