@@ -13,11 +13,11 @@
 #include <thread>
 #include <vector>
 
+#include "../dds/test_domain.hpp"
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
 #include "dds/subscriber.hpp"
 #include "io/codec/sensor_conversions.hpp"
-#include "../dds/test_domain.hpp"
 #include "sim/flight.hpp"
 #include "sim/flight_output.hpp"
 

@@ -302,6 +302,16 @@ class Scanner {
     for (size_t pos = kMagic.size(); pos < file_.size();) {
       const std::string problem = parse_record(file_, pos, r);
       if (!problem.empty() && !r.data_cut) {
+        // A damaged record header (flipped bytes, a wrong length before it): what follows is
+        // still readable from the next chunk record on.
+        if (const std::optional<size_t> next = find_next_chunk(pos + 1)) {
+          log_.add(name_, pos, "",
+                   "record at byte " + std::to_string(pos) + ": " + problem + "; skipped " +
+                       std::to_string(*next - pos) + " bytes to the next chunk at byte " +
+                       std::to_string(*next));
+          pos = *next;
+          continue;
+        }
         stop(pos, "record at byte " + std::to_string(pos) + ": " + problem +
                       " (file ends at byte " + std::to_string(file_.size()) +
                       "); reading stops here");
@@ -365,6 +375,33 @@ class Scanner {
   void stop(uint64_t offset, const std::string& problem) {
     log_.add(name_, offset, "", problem);
     scan_.stopped_early = true;
+  }
+
+  /// The start of the next chunk record at or after `from` whose header parses and whose data
+  /// fits in the file. Candidates are found by their op field (length 4, "op=", 0x05); the record
+  /// start is tried at every offset up to kMaxResyncHeaderBytes before it, since the header's
+  /// fields come in any order. Only chunks: connection and message records also occur inside
+  /// chunk data, and chunks never nest.
+  [[nodiscard]] std::optional<size_t> find_next_chunk(size_t from) const {
+    static constexpr uint8_t kOpField[] = {4, 0, 0, 0, 'o', 'p', '=', kOpChunk};
+    constexpr size_t kMaxResyncHeaderBytes = 4096;
+    Record r;
+    for (size_t at = from; at < file_.size();) {
+      const auto hit = std::search(file_.begin() + static_cast<std::ptrdiff_t>(at), file_.end(),
+                                   std::begin(kOpField), std::end(kOpField));
+      if (hit == file_.end()) return std::nullopt;
+      const size_t field = static_cast<size_t>(hit - file_.begin());
+      const size_t lowest =
+          field >= from + kMaxResyncHeaderBytes + 4 ? field - kMaxResyncHeaderBytes - 4 : from;
+      for (size_t start = lowest; start + 4 <= field; ++start) {
+        const size_t header_len = u32_at(file_, start);
+        if (header_len > kMaxResyncHeaderBytes || field + sizeof kOpField > start + 4 + header_len)
+          continue;  // the op field would not lie inside this header
+        if (parse_record(file_, start, r).empty() && r.op == kOpChunk) return start;
+      }
+      at = field + 1;
+    }
+    return std::nullopt;
   }
 
   Ros1Scan finish() {

@@ -310,7 +310,7 @@ TEST(Ros1Corruption, AbsurdChunkSizeIsRefusedAndTheOtherChunksRead) {
   EXPECT_TRUE(named) << r->issues().back().problem;
 }
 
-TEST(Ros1Corruption, WrongChunkDataLengthStopsAtTheNextRecordKeepingThePrefix) {
+TEST(Ros1Corruption, WrongChunkDataLengthResynchronisesAtTheNextChunk) {
   const std::string path = real(kArdrone);
   REQUIRE_ROS1_BAG(path);
   test::TempDir tmp;
@@ -322,10 +322,28 @@ TEST(Ros1Corruption, WrongChunkDataLengthStopsAtTheNextRecordKeepingThePrefix) {
   const std::string f = tmp / "wrong_length.bag";
   test::write_prefix(f, d.bytes, d.bytes.size());
   auto r = open_bag(f);
-  const auto records = test::top_records(test::read_all_bytes(path));
-  // The bz2 stream of the chunk ends where it should, so the chunk itself is still read.
-  EXPECT_GE(read_messages(*r).size(), test::messages_in_complete_chunks(records, d.chunk.end));
-  EXPECT_TRUE(mentions(r->issues(), "reading stops here"));
+  // The bz2 stream of the chunk ends where it should, so the chunk itself is still read; the
+  // misaligned walk then lands inside the chunk's index records and resumes at the next chunk.
+  EXPECT_EQ(read_messages(*r), read_messages(*open_bag(path)));
+  EXPECT_TRUE(mentions(r->issues(), "bytes to the next chunk at byte"));
+}
+
+TEST(Ros1Corruption, DamagedChunkHeaderLosesOnlyThatChunk) {
+  const std::string path = real(kArdrone);
+  REQUIRE_ROS1_BAG(path);
+  test::TempDir tmp;
+  Damage d = sixth_chunk_of(path);
+  // Flipped bytes in the header length: the record cannot be framed at all.
+  for (size_t i = 0; i < 4; ++i) d.bytes[d.chunk.offset + i] ^= 0x5A;
+  const std::string f = tmp / "bad_chunk_header.bag";
+  test::write_prefix(f, d.bytes, d.bytes.size());
+  auto r = open_bag(f);
+  const std::vector<ReadMessage> got = read_messages(*r);
+  EXPECT_EQ(got.size(), d.total - d.chunk_messages);
+  EXPECT_TRUE(std::is_sorted(got.begin(), got.end(),
+                             [](const auto& a, const auto& b) { return a.time_ns < b.time_ns; }));
+  EXPECT_TRUE(mentions(r->issues(), "record at byte " + std::to_string(d.chunk.offset)));
+  EXPECT_TRUE(mentions(r->issues(), "bytes to the next chunk at byte"));
 }
 
 TEST(Ros1Corruption, FlippedBytesInACompressedChunkLoseOnlyThatChunk) {
