@@ -55,34 +55,53 @@ DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
   out.drift_vector_m = *e_end - *e_start;
   out.max_error_in_window_m = std::max(out.error_at_start_m, out.error_at_end_m);
   const auto pre_ns = static_cast<int64_t>(std::llround(options.pre_window_s * 1e9));
-  double pre_sum_sq = 0;
-  size_t pre_count = 0;
   const int64_t trace_from = start - 2'000'000'000LL, trace_to = end + 3'000'000'000LL;
   for (const PoseSample& g : gt) {
-    if (g.t_ns > trace_to && out.reconverge_s) break;
+    if (g.t_ns > trace_to) break;
     const PoseSample* e = held(est_aligned, g.t_ns);
     if (e == nullptr) continue;
     const double err = (e->p_w_b - g.p_w_b).norm();
-    if (g.t_ns >= trace_from && g.t_ns <= trace_to) {
+    if (g.t_ns >= trace_from) {
       out.t_ns.push_back(g.t_ns);
       out.error_m.push_back(err);
-    }
-    if (g.t_ns >= start - pre_ns && g.t_ns < start) {
-      pre_sum_sq += err * err;
-      ++pre_count;
     }
     if (g.t_ns >= start && g.t_ns <= end) {
       out.max_error_in_window_m = std::max(out.max_error_in_window_m, err);
     }
-    if (g.t_ns >= end && !out.reconverge_s && pre_count > 0) {
-      const double level = std::sqrt(pre_sum_sq / static_cast<double>(pre_count));
-      if (err <= options.reconverge_factor * level) {
-        out.reconverge_s = static_cast<double>(g.t_ns - end) * 1e-9;
-      }
+  }
+  // The pre-dropout level and the re-convergence use the errors at the estimate's own stamps: the
+  // held error adds the motion between outputs (8.8 cm RMS for a 10 Hz output against 1.3 cm at
+  // 200 Hz on the demo flight), which made a 10 Hz output look re-converged at once.
+  const auto own_error = [&](const PoseSample& e) -> std::optional<double> {
+    const auto g = interpolate_pose(gt, e.t_ns, std::numeric_limits<int64_t>::max());
+    if (!g) return std::nullopt;
+    return (e.p_w_b - g->p_w_b).norm();
+  };
+  double pre_sum_sq = 0;
+  size_t pre_count = 0;
+  for (const PoseSample& e : est_aligned) {
+    if (e.t_ns < start - pre_ns) continue;
+    if (e.t_ns >= start) break;
+    if (const auto err = own_error(e)) {
+      pre_sum_sq += *err * *err;
+      ++pre_count;
     }
   }
-  out.pre_level_m = pre_count > 0 ? std::sqrt(pre_sum_sq / static_cast<double>(pre_count)) : 0.0;
-  if (pre_count == 0) out.problem = "no ground truth in the pre-dropout window";
+  if (pre_count == 0) {
+    out.problem = "no estimate in the pre-dropout window";
+    return out;
+  }
+  out.pre_level_m = std::sqrt(pre_sum_sq / static_cast<double>(pre_count));
+  const auto first_after =
+      std::lower_bound(est_aligned.begin(), est_aligned.end(), end,
+                       [](const PoseSample& s, int64_t t) { return s.t_ns < t; });
+  for (auto it = first_after; it != est_aligned.end(); ++it) {
+    const auto err = own_error(*it);
+    if (err && *err <= options.reconverge_factor * out.pre_level_m) {
+      out.reconverge_s = static_cast<double>(it->t_ns - end) * 1e-9;
+      break;
+    }
+  }
   return out;
 }
 

@@ -12,13 +12,17 @@ namespace frlio::eval {
 
 struct DropoutOptions {
   TimeWindow window;               ///< absolute stamps of the dropout [start, end]
-  double pre_window_s = 1.0;       ///< pre-dropout level = RMS error over [start − this, start)
-  double reconverge_factor = 2.0;  ///< re-converged when error ≤ factor · pre-dropout level
+  double pre_window_s = 1.0;       ///< pre-dropout level = RMS error at the estimate's own
+                                   ///< stamps in [start − this, start)
+  double reconverge_factor = 2.0;  ///< re-converged at the first own stamp ≥ end with
+                                   ///< error ≤ factor · pre-dropout level
   void validate() const;           ///< throws std::invalid_argument
 };
 
-/// Errors are those a consumer sees: at every ground-truth stamp t, the latest estimate output
-/// with stamp ≤ t (zero-order hold; a frozen output keeps its last pose) minus the ground truth.
+/// Drift, max error and the trace are what a consumer sees: at every ground-truth stamp t, the
+/// latest estimate output with stamp ≤ t (zero-order hold; a frozen output keeps its last pose)
+/// minus the ground truth. The pre-dropout level and the re-convergence are taken at the
+/// estimate's own stamps, so the output rate does not enter them.
 struct DropoutResult {
   TimeWindow window;
   bool valid = false;
@@ -28,8 +32,9 @@ struct DropoutResult {
   double drift_m = 0;           ///< |e(end)| − |e(start)|
   Eigen::Vector3d drift_vector_m = Eigen::Vector3d::Zero();  ///< e(end) − e(start)
   double max_error_in_window_m = 0;                          ///< max |e(t)|, t in [start, end]
-  double pre_level_m = 0;                                    ///< RMS |e| over the pre-window
-  std::optional<double> reconverge_s;  ///< first t ≥ end with |e| ≤ factor·pre_level, minus end
+  double pre_level_m = 0;              ///< RMS |e| at own stamps over the pre-window
+  std::optional<double> reconverge_s;  ///< first own stamp ≥ end with |e| ≤ factor·pre_level,
+                                       ///< minus end
   /// Held error trace around the window (gt stamps in [start − 2 s, end + 3 s]) for plots.
   std::vector<int64_t> t_ns;
   std::vector<double> error_m;

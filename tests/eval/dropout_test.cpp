@@ -43,18 +43,40 @@ TEST(Dropout, FrozenOutputIsHeldAgainstMovingGroundTruth) {
   for (int k = 0; k <= 60; ++k) {
     const double t = k * 0.1;
     if (t > 2.0 + 1e-9 && t < 3.5 - 1e-9) continue;
-    est.push_back(pose(t, {t, 0, 0}));
+    est.push_back(pose(t, {t, 0.01, 0}));
   }
   DropoutOptions options;
   options.window = {ns(2.0), ns(3.45)};
   const DropoutResult r = analyze_dropout(est, gt, options);
   ASSERT_TRUE(r.valid);
-  EXPECT_NEAR(r.error_at_start_m, 0.0, 1e-12);
-  EXPECT_NEAR(r.error_at_end_m, 1.45, 1e-9);
-  EXPECT_NEAR(r.max_error_in_window_m, 1.45, 1e-9);
-  // Pre-level: between 10 Hz outputs the held error ramps 0..9 cm; it drops below 2·level at 3.5 s.
+  EXPECT_NEAR(r.error_at_start_m, 0.01, 1e-9);
+  EXPECT_NEAR(r.error_at_end_m, std::hypot(1.45, 0.01), 1e-9);
+  EXPECT_NEAR(r.max_error_in_window_m, std::hypot(1.45, 0.01), 1e-9);
+  // The level is the 1 cm at the output's own stamps; the first output after the window has it.
+  EXPECT_NEAR(r.pre_level_m, 0.01, 1e-9);
   ASSERT_TRUE(r.reconverge_s);
   EXPECT_NEAR(*r.reconverge_s, 0.05, 1e-9);
+}
+
+TEST(Dropout, ReconvergenceOfALowRateOutputIsJudgedAtItsOwnStamps) {
+  // gt moves 1 m/s in x; a 10 Hz estimate is 1 cm off at its stamps before the dropout [2, 3] s
+  // and 8 cm off for the first second after it. Held between outputs, its pre-dropout error
+  // ramps 1..9 cm (RMS ≈ 5 cm), so "≤ 2 × the held level" would call 8 cm re-converged at once.
+  std::vector<PoseSample> gt, est;
+  for (int k = 0; k <= 600; ++k) gt.push_back(pose(k * 0.01, {k * 0.01, 0, 0}));
+  for (int k = 0; k <= 60; ++k) {
+    const double t = k * 0.1;
+    if (t > 2.0 + 1e-9 && t < 3.0 - 1e-9) continue;
+    const double off = t > 3.0 - 1e-9 && t < 4.0 - 1e-9 ? 0.08 : 0.01;
+    est.push_back(pose(t, {t, off, 0}));
+  }
+  DropoutOptions options;
+  options.window = {ns(2.0), ns(3.0)};
+  const DropoutResult r = analyze_dropout(est, gt, options);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.pre_level_m, 0.01, 1e-9);
+  ASSERT_TRUE(r.reconverge_s);
+  EXPECT_NEAR(*r.reconverge_s, 1.0, 1e-6);  // the first 1 cm output after the window: 4.0 s
 }
 
 TEST(Dropout, NoEstimateBeforeTheWindowIsReportedNotThrown) {
