@@ -32,13 +32,16 @@ mapping:
   filter_size_map: 0.2             # m
   max_iteration: 3                 # 4 passes at most
   cube_side_length: 200.0          # m, > 3 x det_range
-  # Degeneracy flag (status degraded): smallest eigenvalue of sum(n n^T) over the effective points
-  # (position block of H^T H). Plane normals fitted to 2 cm-noise Mid-360 points scatter by a few
-  # degrees, so even a direction no surface constrains collects ~N sigma_n^2 = 10-40 at the
-  # ~1600 effective points of a 0.2 m-voxel scan (measured in the simulated corridor: p90 23-33,
-  # max 41); a real constraint in the closed 6 x 6 m arena gives >= 43 (median 110-300). The
-  # built-in default 10 is below that noise floor and never fires.
-  degeneracy_min_eig_position: 40.0
+  # Plane fits take 8 neighbours (FAST-LIO: 5). With 0.2 m map voxels and 2 cm range noise a
+  # 5-point fit tilts its normal by tens of degrees often enough to put ~240 units of false
+  # information on the arena's weakly observed vertical axis (ideal sensors: ~22); the estimate
+  # then wanders in z. 8 points cut that to ~44 and halve the arena's error (docs/RESULTS.md).
+  num_neighbors: 8
+  # Degeneracy flag (status degraded): the surfaces facing the least constrained direction
+  # (within 60°) give less than this sum of (n·axis)², about that many points squarely facing it.
+  # Measured: corridor axis max 1.7, closed arena min 2.2 (the arena's z is weak: Mid-360 FoV).
+  degeneracy_min_facing_information: 2.0
+  degeneracy_min_eig_position: 0.0 # off: the raw eigenvalue also counts the normals' fit noise
 
 init:
   duration_s: 1.0                  # stand still this long after power-up

@@ -62,6 +62,10 @@ if os.path.exists(scans):
     if eig:
         row["min_eig_pos_min"] = eig[0]
         row["min_eig_pos_median"] = eig[len(eig) // 2]
+    facing = sorted(float(r["weak_axis_information"]) for r in upd)
+    if facing:
+        row["facing_info_min"] = facing[0]
+        row["facing_info_median"] = facing[len(facing) // 2]
 rep = os.path.join(d, "eval", "report.json")
 if os.path.exists(rep):
     with open(rep) as f:
@@ -118,12 +122,13 @@ def verdict(r):
     return r["ate_max_m"] > DIVERGED_M or r.get("updated", 0) < 0.9 * max(1, r.get("scans", 0) - 2)
 
 lines = ["| scene | trajectory | s | unit | LiDAR msgs | ATE RMSE cm | RPE 1 s cm | max cm | "
-         "diverged | updated / scans | degraded | min eig pos (min / median) | targets |",
-         "|---|---|---:|---|---|---:|---:|---:|---|---:|---:|---:|---|"]
+         "diverged | updated / scans | degraded | weak-axis facing info (min / median) | "
+         "min eig pos (min / median) | targets |",
+         "|---|---|---:|---|---|---:|---:|---:|---|---:|---:|---:|---:|---|"]
 met = 0
 for r in rows:
     if "error" in r:
-        lines.append(f"| {r['name']} | {r['error']} |" + " |" * 11)
+        lines.append(f"| {r['name']} | {r['error']} |" + " |" * 12)
         continue
     div = verdict(r)
     ate, rpe = r.get("ate_rmse_m"), r.get("rpe1_rmse_m")
@@ -131,11 +136,13 @@ for r in rows:
     met += ok
     eig = (f"{r['min_eig_pos_min']:.1f} / {r['min_eig_pos_median']:.1f}"
            if "min_eig_pos_min" in r else "–")
+    facing = (f"{r['facing_info_min']:.1f} / {r['facing_info_median']:.1f}"
+              if "facing_info_min" in r else "–")
     msgs = "100 Hz packets" if r["rate_hz"] == 100 else "10 Hz scans"
     lines.append(
         f"| {r['scene']} | {r['trajectory']} | {r['duration_s']:g} | {r['unit']} | {msgs} | "
         f"{cm(ate)} | {cm(rpe)} | {cm(r.get('ate_max_m'))} | {'**yes**' if div else 'no'} | "
-        f"{r.get('updated', 0)} / {r.get('scans', 0)} | {r.get('degraded', 0)} | {eig} | "
+        f"{r.get('updated', 0)} / {r.get('scans', 0)} | {r.get('degraded', 0)} | {facing} | {eig} | "
         f"{'met' if ok else 'short'} |")
 head = [
     "# Accuracy table (issue #5 item 8)", "",
@@ -145,8 +152,10 @@ head = [
     "scan-rate trajectory vs the 200 Hz IMU-frame ground truth). Targets: ATE RMSE ≤ 2 cm, "
     "RPE(1 s) ≤ 1.5 cm, no divergence (max error ≤ 0.5 m, ≥ 90 % of scans updated). "
     "'min eig pos' is the smallest eigenvalue of the position block of HᵀH per scan (unweighted, "
-    "Σ n nᵀ over effective points): its minimum and median over the updated scans; a scan is "
-    "'degraded' below `degeneracy_min_eig_position`.", "",
+    "Σ n nᵀ over effective points), 'weak-axis facing info' the Σ (n·axis)² of the points whose "
+    "plane faces that eigenvector within 60° (docs/estimator.md): minimum and median over the "
+    "updated scans; a scan is 'degraded' when the facing information is below "
+    "`degeneracy_min_facing_information`.", "",
     f"Rows meeting both targets: {met} of {len(rows)}.", ""]
 text = "\n".join(head + lines) + "\n"
 open(os.path.join(out, "table.md"), "w").write(text)

@@ -99,6 +99,7 @@ void BM_IkdKnn(benchmark::State& state) {
   state.counters["bytes_per_point"] =
       static_cast<double>(tree.stats().memory_bytes) / static_cast<double>(pts.size());
   state.counters["depth"] = static_cast<double>(tree.stats().depth);
+  state.counters["leaf_buckets"] = static_cast<double>(tree.stats().leaf_buckets);
 }
 
 /// Same query on a tree grown by incremental insertion (rebuilds included), as in mapping.
@@ -317,10 +318,11 @@ void BM_NanoflannBuild(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_IkdKnn)->Arg(100'000)->Arg(1'000'000);
-BENCHMARK(BM_IkdKnnIncremental)->Arg(100'000)->Arg(1'000'000);
+// 1e4: the size of the estimator's local map on the 60 s arena flight (~11 k points).
+BENCHMARK(BM_IkdKnn)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_IkdKnnIncremental)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 #ifdef FRLIO_HAVE_NANOFLANN
-BENCHMARK(BM_NanoflannKnn)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_NanoflannKnn)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(BM_NanoflannBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 #endif
 BENCHMARK(BM_BruteForceKnn)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);

@@ -255,11 +255,15 @@ void Estimator::Impl::update(ScanResult& out) {
   out.effective_points = r.effective_points;
   out.min_eig_position = r.min_eig_position;
   out.min_eig_rotation = r.min_eig_rotation;
+  out.weak_axis_position = r.weak_axis_position;
+  out.weak_axis_information = r.weak_axis_information;
+  out.weak_axis_facing_points = r.weak_axis_facing_points;
   if (!r.updated) {
     out.status = ScanStatus::kNoEffectivePoints;
     return;
   }
-  const bool degenerate = r.min_eig_position < params.degeneracy_min_eig_position ||
+  const bool degenerate = r.weak_axis_information < params.degeneracy_min_facing_information ||
+                          r.min_eig_position < params.degeneracy_min_eig_position ||
                           r.min_eig_rotation < params.degeneracy_min_eig_rotation;
   out.status = degenerate ? ScanStatus::kDegraded : ScanStatus::kOk;
 }
@@ -281,7 +285,9 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   out.cpu_timings = {};
   out.input_points = out.downsampled_points = out.effective_points = out.iterations = 0;
   out.converged = false;
-  out.min_eig_position = out.min_eig_rotation = 0.0;
+  out.min_eig_position = out.min_eig_rotation = out.weak_axis_information = 0.0;
+  out.weak_axis_facing_points = 0;
+  out.weak_axis_position.setZero();
   out.registered_points_w.clear();
   ++counters.scans_processed;
   auto finish = [&] {

@@ -62,6 +62,11 @@ struct ScanResult {
   /// HᵀH accumulated over the effective points of the last pass. Small = degenerate direction.
   double min_eig_position = 0;
   double min_eig_rotation = 0;
+  /// The least constrained position direction (world) and what the surfaces facing it give
+  /// (RegistrationOutcome::weak_axis_information); the degeneracy test uses both.
+  Eigen::Vector3d weak_axis_position = Eigen::Vector3d::Zero();
+  double weak_axis_information = 0;
+  int weak_axis_facing_points = 0;
   std::size_t map_points = 0;  ///< valid points in the map after this scan
   /// Every valid input point, deskewed to scan end and registered with the corrected state (w).
   std::vector<Eigen::Vector3f> registered_points_w;

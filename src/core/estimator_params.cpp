@@ -63,6 +63,9 @@ std::string EstimatorParams::validate() const {
   if (!finite_positive(residual_gate_factor)) return "mapping.residual_gate_factor: must be > 0";
   if (!finite_non_negative(init_insert_time_s)) return "mapping.init_insert_time: must be >= 0";
   if (!finite_non_negative(max_imu_gap_s)) return "mapping.max_imu_gap: must be >= 0";
+  if (!finite_non_negative(degeneracy_min_facing_information)) {
+    return "mapping.degeneracy_min_facing_information: must be >= 0";
+  }
   if (!finite_non_negative(degeneracy_min_eig_position) ||
       !finite_non_negative(degeneracy_min_eig_rotation)) {
     return "mapping.degeneracy_min_eig: must be >= 0";

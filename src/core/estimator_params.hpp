@@ -48,7 +48,7 @@ struct InitParams {
   /// The motion check compares means over blocks of this length, not single samples: rotor
   /// vibration (100-300 Hz, aliased by 200 Hz sampling) averages out, real motion does not.
   double motion_block_s = 0.1;
-  bool gravity_align = true;         ///< level the world frame (z up), as PX4 expects
+  bool gravity_align = true;  ///< level the world frame (z up), as PX4 expects
   AccelerationUnit acc_unit = AccelerationUnit::kAuto;
   double gravity_m_s2 = 9.80665;  ///< magnitude the S2 gravity is held at
   /// FAST-LIO's 9.81/|ā| rescale (absorbs acc scale error); false: pure unit factor (1 or g).
@@ -91,8 +91,13 @@ struct EstimatorParams {
   double residual_gate_factor = 1.0 / 9.0;
   double init_insert_time_s = 0.1;  ///< first scans: insertion skips the voxel test
   double max_imu_gap_s = 0.05;      ///< IMU may end at most this before scan end (extrapolated)
-  /// Degenerate if min eigenvalue of HᵀH position block (Σ n nᵀ over effective points) is below.
-  double degeneracy_min_eig_position = 10.0;
+  /// Degenerate if the surfaces facing the least constrained position direction (within 60°)
+  /// give less than this Σ (n·axis)² — about that many points squarely facing it. The raw
+  /// eigenvalue below also counts the fitted normals' scatter, which every direction collects.
+  double degeneracy_min_facing_information = 2.0;
+  /// Degenerate if min eigenvalue of HᵀH position block (Σ n nᵀ over effective points) is below
+  /// (0: off; normal-fit noise alone puts it at 3-10 for an unconstrained direction).
+  double degeneracy_min_eig_position = 0.0;
   /// Degenerate if min eigenvalue of HᵀH rotation block (m²) is below.
   double degeneracy_min_eig_rotation = 10.0;
   std::size_t max_imu_buffer = 4000;  ///< IMU samples buffered without scans (then oldest dropped)

@@ -39,11 +39,30 @@ void record_search(const Eigen::Vector3f& q, int k, float max_dist, map::KnnResu
   }
 }
 
-// Smallest eigenvalue of a symmetric 3×3 block.
-double min_eigenvalue(const Eigen::Matrix3d& A) {
+// Smallest eigenvalue of a symmetric 3×3 block and its eigenvector.
+double min_eigenvalue(const Eigen::Matrix3d& A, Eigen::Vector3d* direction = nullptr) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(A, Eigen::EigenvaluesOnly);
+  es.computeDirect(0.5 * (A + A.transpose()),
+                   direction ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  if (direction) *direction = es.eigenvectors().col(0);
   return es.eigenvalues()(0);
+}
+
+// Information along `axis` from the points fused in the last pass whose plane faces it
+// (|n·axis| ≥ 0.5, i.e. within 60°). The fitted normals of 2 cm-noise points scatter by ~5-15°, so
+// raw HᵀH holds ~0.03-0.08 per point in every direction — that noise never reaches this sum.
+double facing_information(const RegistrationWorkspace& ws, const Eigen::Vector3d& axis,
+                          int& facing_points) {
+  double info = 0.0;
+  facing_points = 0;
+  for (std::size_t i = 0; i < ws.selected.size(); ++i) {
+    if (ws.selected[i] == 0) continue;
+    const double c = ws.planes[i].n.dot(axis);
+    if (std::abs(c) < 0.5) continue;
+    info += c * c;
+    ++facing_points;
+  }
+  return info;
 }
 
 }  // namespace
@@ -172,8 +191,11 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
   out.updated = true;
   x.R_w_i = so3::normalise(x.R_w_i);  // bound round-off drift over long runs
   P = posterior;
-  out.min_eig_position = min_eigenvalue(last_sys.HtH.block<3, 3>(kIdxP, kIdxP));
+  out.min_eig_position =
+      min_eigenvalue(last_sys.HtH.block<3, 3>(kIdxP, kIdxP), &out.weak_axis_position);
   out.min_eig_rotation = min_eigenvalue(last_sys.HtH.block<3, 3>(kIdxR, kIdxR));
+  out.weak_axis_information =
+      facing_information(ws, out.weak_axis_position, out.weak_axis_facing_points);
   return out;
 }
 

@@ -45,6 +45,12 @@ struct RegistrationOutcome {
   int effective_points = 0;     ///< of the last fused pass
   double min_eig_position = 0;  ///< smallest eigenvalue of HᵀH's position block (last pass)
   double min_eig_rotation = 0;  ///< same, rotation block (m²)
+  /// Eigenvector of min_eig_position (world): the least constrained position direction.
+  Eigen::Vector3d weak_axis_position = Eigen::Vector3d::Zero();
+  /// Σ (n·axis)² and count over the last pass's points whose plane faces that axis (within 60°):
+  /// what real surfaces give there, without the normals' fit noise that min_eig_position holds.
+  double weak_axis_information = 0;
+  int weak_axis_facing_points = 0;
 };
 
 /// k nearest map points of q within max_dist (<= 0: unbounded) into `nb`, nearest first, as

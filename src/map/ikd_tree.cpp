@@ -1,14 +1,19 @@
 // Incremental k-d tree (ikd-Tree operations), hand-written from the description in docs/map.md.
 //
-// Nodes live in one pool (std::vector<Node>, 32-bit child indices, a LIFO free list), one
-// 64-byte cache line each. A write that marks a whole subtree (box delete, downsample delete,
-// restore) records a pending operation at the subtree root; writers push it to the children when
-// they next pass through, readers compose the pending operations of the ancestors on the way down
-// and never mutate. Points disappear physically only when a partial rebuild re-lays their subtree.
+// Internal nodes hold one point each, as in ikd-Tree; the leaves are buckets of up to
+// kBucketCapacity points (structure of arrays), scanned linearly by k-NN instead of visiting one
+// node per point. Nodes live in one pool (std::vector<Node>, 32-bit child indices, LIFO free
+// list), one 64-byte cache line each; bucket points live in a second pool. A write that marks a
+// whole subtree (box delete, downsample delete, restore) records a pending operation at the
+// subtree root; writers push it to the children when they next pass through (into a bucket it is
+// applied at once, per point), readers compose the pending operations of the ancestors on the way
+// down and never mutate. Points disappear physically only when a partial rebuild re-lays their
+// subtree; a full bucket that receives a point splits, keeping every point and its flags.
 #include "map/ikd_tree.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -20,6 +25,9 @@ namespace {
 
 constexpr std::uint32_t kNil = std::numeric_limits<std::uint32_t>::max();
 
+/// Points per leaf bucket. 16 measured best on the scan bench (docs/map.md, "Leaf buckets").
+constexpr std::uint32_t kBucketCapacity = 16;
+
 /// Operation applied to a whole subtree. kDsDelete absorbs everything; otherwise the newest
 /// of kDelete / kRestore wins (restore never touches downsample-deleted points).
 enum Op : std::uint8_t { kNone = 0, kDelete = 1, kDsDelete = 2, kRestore = 3 };
@@ -30,28 +38,34 @@ Op compose(Op older, Op newer) {
   return newer;
 }
 
+// Point state bits, the same in Node::flags (the node's own point) and Bucket::flags.
 constexpr std::uint8_t kFlagDeleted = 1u;
 constexpr std::uint8_t kFlagDsDeleted = 2u;  // implies kFlagDeleted
+constexpr std::uint8_t kPointFlags = kFlagDeleted | kFlagDsDeleted;
 constexpr int kPendingShift = 2;
 constexpr std::uint8_t kPendingMask = 3u << kPendingShift;
 // Transient, only inside one writer call (see Impl::finish / Impl::execute_rebuilds):
 constexpr std::uint8_t kFlagRebuild = 16u;       // re-lay this subtree
 constexpr std::uint8_t kFlagRebuildBelow = 32u;  // some descendant is marked kFlagRebuild
+constexpr std::uint8_t kFlagBucket = 64u;        // a leaf bucket: Node::left is the bucket index
 
 // One cache line per node: a k-NN visit reads every field, and 60-byte nodes packed back to
-// back would straddle two lines for most nodes.
+// back would straddle two lines for most nodes. A bucket node uses lo/hi, size (its point
+// count), invalid, ds_invalid and flags (kFlagBucket and rebuild marks only: its points carry
+// their own state, and it never holds a pending operation); `p`, `right` and `axis` are unused.
 struct alignas(64) Node {
   std::array<float, 3> p;   // the point
   std::array<float, 3> lo;  // AABB of the subtree (deleted points included: still a bound)
   std::array<float, 3> hi;
   std::uint32_t left = kNil;
   std::uint32_t right = kNil;
-  std::uint32_t size = 1;        // nodes in the subtree
-  std::uint32_t invalid = 0;     // deleted nodes in the subtree (downsample-deleted included)
-  std::uint32_t ds_invalid = 0;  // downsample-deleted nodes in the subtree
+  std::uint32_t size = 1;        // points in the subtree
+  std::uint32_t invalid = 0;     // deleted points in the subtree (downsample-deleted included)
+  std::uint32_t ds_invalid = 0;  // downsample-deleted points in the subtree
   std::uint8_t axis = 0;
-  std::uint8_t flags = 0;  // deleted bits | pending op << kPendingShift | rebuild marks
+  std::uint8_t flags = 0;  // point bits | pending op << kPendingShift | rebuild marks | bucket
 
+  bool is_bucket() const { return (flags & kFlagBucket) != 0; }
   bool deleted() const { return (flags & kFlagDeleted) != 0; }
   bool ds_deleted() const { return (flags & kFlagDsDeleted) != 0; }
   Op pending() const { return static_cast<Op>((flags & kPendingMask) >> kPendingShift); }
@@ -64,7 +78,22 @@ struct alignas(64) Node {
 };
 static_assert(sizeof(Node) == 64, "keep nodes memory-lean: one cache line");
 
+/// Leaf points, structure of arrays so the k-NN distance loop vectorises. Lanes at and beyond
+/// the owning node's size hold stale finite values (never read as points).
+struct alignas(64) Bucket {
+  std::array<float, kBucketCapacity> x{};
+  std::array<float, kBucketCapacity> y{};
+  std::array<float, kBucketCapacity> z{};
+  std::array<std::uint8_t, kBucketCapacity> flags{};  // kFlagDeleted | kFlagDsDeleted
+};
+
 using P3 = std::array<float, 3>;
+
+/// A point with its state bits, as re-laid by build_range (splits keep deleted points).
+struct Stored {
+  P3 p;
+  std::uint8_t flags;
+};
 
 P3 to_p3(const Eigen::Vector3f& v) {
   return {v.x(), v.y(), v.z()};
@@ -73,10 +102,12 @@ Eigen::Vector3f to_vec(const P3& p) {
   return {p[0], p[1], p[2]};
 }
 
-float sq_dist(const P3& a, const Eigen::Vector3f& q) {
-  const float dx = a[0] - q.x();
-  const float dy = a[1] - q.y();
-  const float dz = a[2] - q.z();
+// The squared distance everywhere (nodes and buckets): float, this order. The estimator's
+// neighbour reuse recomputes it the same way (core/scan_registration.cpp).
+float sq_dist(float px, float py, float pz, const Eigen::Vector3f& q) {
+  const float dx = px - q.x();
+  const float dy = py - q.y();
+  const float dz = pz - q.z();
   return dx * dx + dy * dy + dz * dz;
 }
 
@@ -96,15 +127,39 @@ bool finite(const Eigen::Vector3f& p) {
   return p.allFinite();
 }
 
-/// Effective state of a node for readers, given the composed pending op of its ancestors.
-bool reader_point_valid(const Node& n, Op inherited) {
+/// State of a point with bits `f`, given the composed pending op of its ancestors.
+bool point_valid(std::uint8_t f, Op inherited) {
   switch (inherited) {
     case kNone:
-      return !n.deleted();
+      return (f & kFlagDeleted) == 0;
     case kRestore:
-      return !n.ds_deleted();
+      return (f & kFlagDsDeleted) == 0;
     default:
       return false;
+  }
+}
+bool point_restorable(std::uint8_t f, Op inherited) {
+  const bool ds = (f & kFlagDsDeleted) != 0;
+  switch (inherited) {
+    case kNone:
+      return (f & kFlagDeleted) != 0 && !ds;
+    case kDelete:
+      return !ds;
+    default:
+      return false;  // kRestore: valid or ds-deleted; kDsDelete: ds-deleted
+  }
+}
+/// The bits of a point after op is applied to it.
+std::uint8_t apply_to_point(std::uint8_t f, Op op) {
+  switch (op) {
+    case kDelete:
+      return f | kFlagDeleted;
+    case kDsDelete:
+      return f | kFlagDeleted | kFlagDsDeleted;
+    case kRestore:
+      return (f & kFlagDsDeleted) != 0 ? f : static_cast<std::uint8_t>(f & ~kFlagDeleted);
+    default:
+      return f;
   }
 }
 bool reader_subtree_empty(const Node& n, Op inherited) {
@@ -115,16 +170,6 @@ bool reader_subtree_empty(const Node& n, Op inherited) {
       return n.ds_invalid == n.size;
     default:
       return true;
-  }
-}
-bool reader_point_restorable(const Node& n, Op inherited) {
-  switch (inherited) {
-    case kNone:
-      return n.deleted() && !n.ds_deleted();
-    case kDelete:
-      return !n.ds_deleted();
-    default:
-      return false;  // kRestore: valid or ds-deleted; kDsDelete: ds-deleted
   }
 }
 
@@ -205,61 +250,87 @@ double sq_dist_d(const P3& p, const Eigen::Vector3d& c) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/// The k best (squared distance, node) pairs seen so far. For the usual small k a sorted inline
-/// array (insertion is a few moves, worst() a load); beyond that a bounded max-heap. Both keep
-/// the same set: a candidate enters only when strictly closer than the current worst, which is
-/// the largest pair in (distance, node) order.
+/// Total order of floats that agrees with < and puts -0 before +0 (no NaN reaches it).
+std::uint32_t order_key(float f) {
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  return (u & 0x80000000u) != 0 ? ~u : (u | 0x80000000u);
+}
+
+/// A k-NN candidate. Candidates are ordered by squared distance, ties by the point's
+/// coordinates (x, then y, then z, by order_key): a total order on distinct points, so the
+/// result depends only on the valid points and the query, not on the tree's layout or history.
+struct Candidate {
+  float d2;
+  P3 p;
+};
+bool candidate_less(const Candidate& a, const Candidate& b) {
+  if (a.d2 != b.d2) return a.d2 < b.d2;
+  for (int i = 0; i < 3; ++i) {
+    const std::uint32_t ka = order_key(a.p[i]);
+    const std::uint32_t kb = order_key(b.p[i]);
+    if (ka != kb) return ka < kb;
+  }
+  return false;
+}
+
+/// The k smallest candidates seen so far (candidate_less order). For the usual small k a sorted
+/// inline array (insertion is a few moves, limit() a load); beyond that a bounded max-heap.
+/// Both keep the same set: a candidate enters only when it precedes the current worst.
 class KnnHeap {
  public:
-  explicit KnnHeap(std::size_t k) : k_(k) {
+  KnnHeap(std::size_t k, float max_d2) : k_(k), limit_(max_d2) {
     if (k_ > inline_.size()) heap_vec_.reserve(k_);
   }
   bool full() const { return count_ == k_; }
-  /// The k-th distance once full() (cached: read at every visited node).
-  float worst() const { return worst_; }
-  void offer(float d2, std::uint32_t idx) {
-    if (!(d2 < worst_) && full()) return;
+  /// Candidates farther than this can never enter: max_d2, then the k-th distance once full.
+  /// A candidate at exactly limit() may still enter by the tie rule.
+  float limit() const { return limit_; }
+  /// Precondition: d2 <= limit().
+  void offer(float d2, const P3& p) {
+    const Candidate c{d2, p};
+    // Below the limit it enters; at the limit of a full set only by the coordinate tie rule.
+    if (full() && d2 == limit_ && !candidate_less(c, worst())) return;
     if (k_ <= inline_.size()) {
-      offer_sorted(d2, idx);
+      offer_sorted(c);
     } else {
-      offer_heap(d2, idx);
+      offer_heap(c);
     }
+    if (full()) limit_ = worst().d2;
   }
-  std::span<std::pair<float, std::uint32_t>> sorted() {
+  std::span<Candidate> sorted() {
     if (k_ <= inline_.size()) return {inline_.data(), count_};
-    std::sort_heap(heap_vec_.begin(), heap_vec_.end());
+    std::sort_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
     return {heap_vec_.data(), count_};
   }
 
  private:
-  using Entry = std::pair<float, std::uint32_t>;
-  void offer_sorted(float d2, std::uint32_t idx) {
-    const Entry e{d2, idx};
+  const Candidate& worst() const {
+    return k_ <= inline_.size() ? inline_[count_ - 1] : heap_vec_.front();
+  }
+  void offer_sorted(const Candidate& c) {
     std::size_t i = full() ? count_ - 1 : count_++;  // a full array drops its last entry
-    while (i > 0 && e < inline_[i - 1]) {
+    while (i > 0 && candidate_less(c, inline_[i - 1])) {
       inline_[i] = inline_[i - 1];
       --i;
     }
-    inline_[i] = e;
-    if (full()) worst_ = inline_[count_ - 1].first;
+    inline_[i] = c;
   }
-  void offer_heap(float d2, std::uint32_t idx) {
+  void offer_heap(const Candidate& c) {
     if (count_ < k_) {
-      heap_vec_.emplace_back(d2, idx);
+      heap_vec_.push_back(c);
       ++count_;
-      std::push_heap(heap_vec_.begin(), heap_vec_.end());
+      std::push_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
     } else {
-      std::pop_heap(heap_vec_.begin(), heap_vec_.end());
-      heap_vec_.back() = {d2, idx};
-      std::push_heap(heap_vec_.begin(), heap_vec_.end());
+      std::pop_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
+      heap_vec_.back() = c;
+      std::push_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
     }
-    if (full()) worst_ = heap_vec_.front().first;
   }
   std::size_t k_;
   std::size_t count_ = 0;
-  float worst_ = std::numeric_limits<float>::infinity();
-  std::array<Entry, 16> inline_{};
-  std::vector<Entry> heap_vec_;
+  float limit_;
+  std::array<Candidate, 16> inline_{};
+  std::vector<Candidate> heap_vec_;
 };
 
 }  // namespace
@@ -290,10 +361,13 @@ struct IkdTree::Impl {
   IkdTreeParams params;
   std::vector<Node> nodes;
   std::vector<std::uint32_t> free_list;
+  std::vector<Bucket> buckets;
+  std::vector<std::uint32_t> free_buckets;
   std::uint32_t root = kNil;
   std::size_t rebuilds = 0;
   std::size_t rebuilt_points = 0;
-  std::vector<P3> scratch;  // writer-only buffer for rebuilds and voxel searches
+  std::vector<P3> scratch;    // writer-only buffer for voxel searches
+  std::vector<Stored> relay;  // writer-only buffer for rebuilds and bucket splits
 
   /// What a writer visit hands back to the parent: the subtree root, and whether it or a
   /// descendant is marked for rebuild (kFlagRebuild / kFlagRebuildBelow).
@@ -302,13 +376,8 @@ struct IkdTree::Impl {
     bool marked;
   };
 
-  // ---------------------------------------------------------------- node pool
-  std::uint32_t alloc(const P3& p, std::uint8_t axis) {
-    Node n;
-    n.p = p;
-    n.lo = p;
-    n.hi = p;
-    n.axis = axis;
+  // ---------------------------------------------------------------- pools
+  std::uint32_t alloc_node(const Node& n) {
     if (!free_list.empty()) {
       const std::uint32_t idx = free_list.back();
       free_list.pop_back();
@@ -320,13 +389,84 @@ struct IkdTree::Impl {
     return static_cast<std::uint32_t>(nodes.size() - 1);
   }
 
+  std::uint32_t alloc_point_node(const Stored& s, std::uint8_t axis) {
+    Node n;
+    n.p = s.p;
+    n.lo = s.p;
+    n.hi = s.p;
+    n.axis = axis;
+    n.flags = s.flags & kPointFlags;
+    n.invalid = n.deleted() ? 1 : 0;
+    n.ds_invalid = n.ds_deleted() ? 1 : 0;
+    return alloc_node(n);
+  }
+
+  /// A bucket node holding [first, last) (1 to kBucketCapacity points).
+  std::uint32_t alloc_bucket(const Stored* first, const Stored* last) {
+    std::uint32_t b;
+    if (!free_buckets.empty()) {
+      b = free_buckets.back();
+      free_buckets.pop_back();
+    } else {
+      buckets.emplace_back();
+      b = static_cast<std::uint32_t>(buckets.size() - 1);
+    }
+    Bucket& bucket = buckets[b];
+    Node n;
+    n.flags = kFlagBucket;
+    n.left = b;
+    n.size = 0;
+    n.lo = first->p;
+    n.hi = first->p;
+    for (const Stored* it = first; it != last; ++it) {
+      bucket.x[n.size] = it->p[0];
+      bucket.y[n.size] = it->p[1];
+      bucket.z[n.size] = it->p[2];
+      bucket.flags[n.size] = it->flags & kPointFlags;
+      ++n.size;
+    }
+    refresh_bucket(n);
+    return alloc_node(n);
+  }
+
+  void free_subtree_node(std::uint32_t idx) {
+    if (nodes[idx].is_bucket()) free_buckets.push_back(nodes[idx].left);
+    free_list.push_back(idx);
+  }
+
+  static P3 bucket_point(const Bucket& b, std::uint32_t i) { return {b.x[i], b.y[i], b.z[i]}; }
+
+  /// Recomputes a bucket node's counters and AABB from its points.
+  void refresh_bucket(Node& n) const {
+    const Bucket& b = buckets[n.left];
+    n.invalid = 0;
+    n.ds_invalid = 0;
+    n.lo = bucket_point(b, 0);
+    n.hi = n.lo;
+    for (std::uint32_t i = 0; i < n.size; ++i) {
+      n.invalid += (b.flags[i] & kFlagDeleted) != 0 ? 1 : 0;
+      n.ds_invalid += (b.flags[i] & kFlagDsDeleted) != 0 ? 1 : 0;
+      const P3 p = bucket_point(b, i);
+      for (int a = 0; a < 3; ++a) {
+        n.lo[a] = std::min(n.lo[a], p[a]);
+        n.hi[a] = std::max(n.hi[a], p[a]);
+      }
+    }
+  }
+
   // ---------------------------------------------------------------- lazy flags
-  /// Marks the whole subtree at idx with op; its children get it on the next writer visit.
+  /// Marks the whole subtree at idx with op; its children get it on the next writer visit
+  /// (a bucket's points get it now: a bucket has no children to defer to).
   void apply(std::uint32_t idx, Op op) {
+    if (op == kNone) return;
     Node& n = nodes[idx];
+    if (n.is_bucket()) {
+      Bucket& b = buckets[n.left];
+      for (std::uint32_t i = 0; i < n.size; ++i) b.flags[i] = apply_to_point(b.flags[i], op);
+      refresh_bucket(n);
+      return;
+    }
     switch (op) {
-      case kNone:
-        return;
       case kDelete:
         n.flags |= kFlagDeleted;
         n.invalid = n.size;
@@ -340,6 +480,8 @@ struct IkdTree::Impl {
         if (!n.ds_deleted()) n.flags &= static_cast<std::uint8_t>(~kFlagDeleted);
         n.invalid = n.ds_invalid;
         break;
+      default:
+        break;
     }
     n.set_pending(compose(n.pending(), op));
   }
@@ -352,10 +494,10 @@ struct IkdTree::Impl {
     nodes[idx].set_pending(kNone);
   }
 
-  /// Recomputes counters and AABB from the children (which carry no stale state here). A child
-  /// marked kFlagRebuild counts as already rebuilt: its valid points only (a rebuild keeps
-  /// exactly those; marked subtrees keep size - invalid equal to their true valid count); its
-  /// old AABB stays a valid, if loose, bound.
+  /// Recomputes an internal node's counters and AABB from its children (which carry no stale
+  /// state here). A child marked kFlagRebuild counts as already rebuilt: its valid points only
+  /// (a rebuild keeps exactly those; marked subtrees keep size - invalid equal to their true
+  /// valid count); its old AABB stays a valid, if loose, bound.
   void pull_up(std::uint32_t idx) {
     Node& n = nodes[idx];
     n.size = 1;
@@ -381,12 +523,14 @@ struct IkdTree::Impl {
   }
 
   // ---------------------------------------------------------------- rebuild
-  /// A left child marked for rebuild counts with its valid points only (as in pull_up).
+  /// A left child marked for rebuild counts with its valid points only (as in pull_up). A
+  /// bucket has no sides: only the delete criterion applies (its rebuild compacts it).
   bool violates(std::uint32_t idx) const {
     const Node& n = nodes[idx];
     if (n.size <= params.min_rebuild_size) return false;
     const double size = n.size;
     if (static_cast<double>(n.invalid) > params.delete_criterion * size) return true;
+    if (n.is_bucket()) return false;
     double left = 0.0;
     if (n.left != kNil) {
       const Node& l = nodes[n.left];
@@ -397,38 +541,52 @@ struct IkdTree::Impl {
   }
 
   /// Appends the valid points of the subtree (in order) and frees its nodes.
-  void collect_and_free(std::uint32_t idx, Op inherited, std::vector<P3>& out) {
+  void collect_and_free(std::uint32_t idx, Op inherited, std::vector<Stored>& out) {
     if (idx == kNil) return;
     const Node& n = nodes[idx];
+    if (n.is_bucket()) {
+      const Bucket& b = buckets[n.left];
+      for (std::uint32_t i = 0; i < n.size; ++i) {
+        if (point_valid(b.flags[i], inherited)) out.push_back({bucket_point(b, i), 0});
+      }
+      free_subtree_node(idx);
+      return;
+    }
     const Op below = compose(n.pending(), inherited);
     const std::uint32_t l = n.left;
     const std::uint32_t r = n.right;
-    const bool valid = reader_point_valid(n, inherited);
+    const bool valid = point_valid(n.flags, inherited);
     const P3 p = n.p;
     collect_and_free(l, below, out);
-    if (valid) out.push_back(p);
-    free_list.push_back(idx);
+    if (valid) out.push_back({p, 0});
+    free_subtree_node(idx);
     collect_and_free(r, below, out);
   }
 
-  std::uint32_t build_range(P3* first, P3* last) {
+  /// A balanced subtree over [first, last): the median on the axis of largest extent at each
+  /// internal node, down to ranges of at most kBucketCapacity points, which become buckets.
+  /// Point bits travel with the points (a bucket split keeps deleted points).
+  std::uint32_t build_range(Stored* first, Stored* last) {
     if (first == last) return kNil;
-    P3 lo = *first;
-    P3 hi = *first;
-    for (const P3* it = first; it != last; ++it) {
+    if (last - first <= static_cast<std::ptrdiff_t>(kBucketCapacity)) {
+      return alloc_bucket(first, last);
+    }
+    P3 lo = first->p;
+    P3 hi = first->p;
+    for (const Stored* it = first; it != last; ++it) {
       for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], (*it)[a]);
-        hi[a] = std::max(hi[a], (*it)[a]);
+        lo[a] = std::min(lo[a], it->p[a]);
+        hi[a] = std::max(hi[a], it->p[a]);
       }
     }
     std::uint8_t axis = 0;
     for (std::uint8_t a = 1; a < 3; ++a) {
       if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
     }
-    P3* mid = first + (last - first) / 2;
+    Stored* mid = first + (last - first) / 2;
     std::nth_element(first, mid, last,
-                     [axis](const P3& a, const P3& b) { return a[axis] < b[axis]; });
-    const std::uint32_t idx = alloc(*mid, axis);
+                     [axis](const Stored& a, const Stored& b) { return a.p[axis] < b.p[axis]; });
+    const std::uint32_t idx = alloc_point_node(*mid, axis);
     const std::uint32_t l = build_range(first, mid);
     const std::uint32_t r = build_range(mid + 1, last);
     nodes[idx].left = l;
@@ -438,15 +596,28 @@ struct IkdTree::Impl {
   }
 
   std::uint32_t rebuild(std::uint32_t idx) {
-    std::vector<P3> pts;
-    std::swap(pts, scratch);  // reuse capacity; nested use is impossible (rebuild is a leaf op)
+    std::vector<Stored> pts;
+    std::swap(pts, relay);  // reuse capacity; nested use is impossible (rebuild is a leaf op)
     pts.clear();
     collect_and_free(idx, kNone, pts);
     ++rebuilds;
     rebuilt_points += pts.size();
     const std::uint32_t r = build_range(pts.data(), pts.data() + pts.size());
-    std::swap(pts, scratch);
+    std::swap(pts, relay);
     return r;
+  }
+
+  /// A full bucket receiving p: re-laid with p as a small balanced subtree (an internal node
+  /// and two buckets), every point kept with its bits, so the counts change exactly as for an
+  /// append (size + 1) and the parent's in-place update stays right.
+  std::uint32_t split_bucket(std::uint32_t idx, const P3& p) {
+    relay.clear();
+    const Node& n = nodes[idx];
+    const Bucket& b = buckets[n.left];
+    for (std::uint32_t i = 0; i < n.size; ++i) relay.push_back({bucket_point(b, i), b.flags[i]});
+    relay.push_back({p, 0});
+    free_subtree_node(idx);
+    return build_range(relay.data(), relay.data() + relay.size());
   }
 
   /// Ends a writer visit of idx after its children were visited: refresh the counters as if
@@ -473,6 +644,7 @@ struct IkdTree::Impl {
     Node& n = nodes[idx];
     if (n.marked_rebuild()) return rebuild(idx);
     n.flags &= static_cast<std::uint8_t>(~kFlagRebuildBelow);
+    if (n.is_bucket()) return idx;  // never marked below (no children); defensive
     const std::uint32_t l = n.left;
     const std::uint32_t r = n.right;
     if (l != kNil && nodes[l].marked_any()) nodes[idx].left = execute_rebuilds(l);
@@ -484,13 +656,30 @@ struct IkdTree::Impl {
   void finish_root(Visit v) { root = v.marked ? execute_rebuilds(v.root) : v.root; }
 
   // ---------------------------------------------------------------- writers
-  Visit insert(std::uint32_t idx, const P3& p, std::uint8_t axis_if_new) {
-    if (idx == kNil) return {alloc(p, axis_if_new), false};
+  Visit insert(std::uint32_t idx, const P3& p) {
+    if (idx == kNil) {
+      const Stored s{p, 0};
+      return {alloc_bucket(&s, &s + 1), false};
+    }
+    if (nodes[idx].is_bucket()) {
+      Node& n = nodes[idx];
+      if (n.size == kBucketCapacity) return mark(split_bucket(idx, p), false);
+      Bucket& b = buckets[n.left];
+      b.x[n.size] = p[0];
+      b.y[n.size] = p[1];
+      b.z[n.size] = p[2];
+      b.flags[n.size] = 0;
+      ++n.size;
+      for (int a = 0; a < 3; ++a) {
+        n.lo[a] = std::min(n.lo[a], p[a]);
+        n.hi[a] = std::max(n.hi[a], p[a]);
+      }
+      return mark(idx, false);
+    }
     push_down(idx);
     const std::uint8_t axis = nodes[idx].axis;
     const bool go_left = p[axis] < nodes[idx].p[axis];
-    const std::uint8_t next_axis = static_cast<std::uint8_t>((axis + 1) % 3);
-    const Visit c = insert(go_left ? nodes[idx].left : nodes[idx].right, p, next_axis);
+    const Visit c = insert(go_left ? nodes[idx].left : nodes[idx].right, p);
     (go_left ? nodes[idx].left : nodes[idx].right) = c.root;  // re-index: alloc may reallocate
     if (!c.marked) {
       // Nothing below is marked: the subtree gained exactly one valid point, so update in
@@ -506,7 +695,14 @@ struct IkdTree::Impl {
     return finish(idx, true);
   }
 
-  void insert_point(const P3& p) { finish_root(insert(root, p, 0)); }
+  void insert_point(const P3& p) { finish_root(insert(root, p)); }
+
+  /// Applies op to one point's bits; counts it when its validity changed.
+  static void op_on_point(std::uint8_t& f, Op op, std::size_t& changed) {
+    const std::uint8_t after = apply_to_point(f, op);
+    if (((after ^ f) & kFlagDeleted) != 0) ++changed;
+    f = after;
+  }
 
   /// Applies op to every point of the region; counts points whose validity changed.
   template <typename Region>
@@ -522,19 +718,16 @@ struct IkdTree::Impl {
       apply(idx, op);
       return mark(idx, false);
     }
-    push_down(idx);
-    if (region.contains(nodes[idx].p)) {
-      Node& m = nodes[idx];
-      if (op == kRestore) {
-        if (m.deleted() && !m.ds_deleted()) {
-          m.flags &= static_cast<std::uint8_t>(~kFlagDeleted);
-          ++changed;
-        }
-      } else {
-        if (!m.deleted()) ++changed;
-        m.flags |= (op == kDsDelete) ? (kFlagDeleted | kFlagDsDeleted) : kFlagDeleted;
+    if (n.is_bucket()) {
+      Bucket& b = buckets[n.left];
+      for (std::uint32_t i = 0; i < n.size; ++i) {
+        if (region.contains(bucket_point(b, i))) op_on_point(b.flags[i], op, changed);
       }
+      refresh_bucket(n);
+      return mark(idx, false);
     }
+    push_down(idx);
+    if (region.contains(nodes[idx].p)) op_on_point(nodes[idx].flags, op, changed);
     const Visit l = region_op(nodes[idx].left, region, op, changed);
     nodes[idx].left = l.root;
     const Visit r = region_op(nodes[idx].right, region, op, changed);
@@ -584,58 +777,94 @@ struct IkdTree::Impl {
     if (idx == kNil) return;
     const Node& n = nodes[idx];
     if (reader_subtree_empty(n, inherited) || region.disjoint(n)) return;
+    if (n.is_bucket()) {
+      const Bucket& b = buckets[n.left];
+      for (std::uint32_t i = 0; i < n.size; ++i) {
+        const P3 p = bucket_point(b, i);
+        if (point_valid(b.flags[i], inherited) && region.contains(p)) out.push_back(p);
+      }
+      return;
+    }
     const Op below = compose(n.pending(), inherited);
     collect_region(n.left, below, region, out);
-    if (reader_point_valid(n, inherited) && region.contains(n.p)) out.push_back(n.p);
+    if (point_valid(n.flags, inherited) && region.contains(n.p)) out.push_back(n.p);
     collect_region(n.right, below, region, out);
   }
 
+  /// Appends, in order, every point whose bits satisfy pred(bits, inherited op).
   template <typename Pred>
   void collect_if(std::uint32_t idx, Op inherited, const Pred& pred,
                   std::vector<Eigen::Vector3f>& out) const {
     if (idx == kNil) return;
     const Node& n = nodes[idx];
+    if (n.is_bucket()) {
+      const Bucket& b = buckets[n.left];
+      for (std::uint32_t i = 0; i < n.size; ++i) {
+        if (pred(b.flags[i], inherited)) out.push_back(to_vec(bucket_point(b, i)));
+      }
+      return;
+    }
     const Op below = compose(n.pending(), inherited);
     collect_if(n.left, below, pred, out);
-    if (pred(n, inherited)) out.push_back(to_vec(n.p));
+    if (pred(n.flags, inherited)) out.push_back(to_vec(n.p));
     collect_if(n.right, below, pred, out);
   }
 
+  /// Every valid point of a bucket within heap.limit(). Distances for all lanes first (a
+  /// fixed-length loop the compiler vectorises), then the few candidates are offered.
+  void knn_bucket(const Node& n, Op inherited, const Eigen::Vector3f& q, KnnHeap& heap) const {
+    const Bucket& b = buckets[n.left];
+    std::array<float, kBucketCapacity> d2;
+    for (std::uint32_t i = 0; i < kBucketCapacity; ++i) d2[i] = sq_dist(b.x[i], b.y[i], b.z[i], q);
+    for (std::uint32_t i = 0; i < n.size; ++i) {
+      if (d2[i] <= heap.limit() && point_valid(b.flags[i], inherited)) {
+        heap.offer(d2[i], bucket_point(b, i));
+      }
+    }
+  }
+
   /// Depth-first, near side of the split first. A subtree is skipped when its AABB (or, before
-  /// touching the far child at all, the split plane) is farther than max_d2 or, with a full heap,
-  /// not closer than the current k-th distance. Both bounds never exceed the float distance of
-  /// any point behind them (float subtraction and squaring are monotone), so pruning is exact.
-  void knn(std::uint32_t idx, Op inherited, const Eigen::Vector3f& q, float max_d2,
-           KnnHeap& heap) const {
+  /// touching the far child at all, the split plane) is farther than heap.limit(); a bound
+  /// equal to the limit is still searched (a tie there may win by coordinates). Both bounds never
+  /// exceed the float distance of any point behind them (float subtraction and squaring are
+  /// monotone), so pruning is exact.
+  void knn(std::uint32_t idx, Op inherited, const Eigen::Vector3f& q, KnnHeap& heap) const {
     const Node& n = nodes[idx];
     if (reader_subtree_empty(n, inherited)) return;
-    const float d_box = box_sq_dist(n, q);
-    if (d_box > max_d2 || (heap.full() && d_box >= heap.worst())) return;
-    if (reader_point_valid(n, inherited)) {
-      const float d2 = sq_dist(n.p, q);
-      if (d2 <= max_d2) heap.offer(d2, idx);
+    if (box_sq_dist(n, q) > heap.limit()) return;
+    if (n.is_bucket()) {
+      knn_bucket(n, inherited, q, heap);
+      return;
+    }
+    if (point_valid(n.flags, inherited)) {
+      const float d2 = sq_dist(n.p[0], n.p[1], n.p[2], q);
+      if (d2 <= heap.limit()) heap.offer(d2, n.p);
     }
     const Op below = compose(n.pending(), inherited);
     const float diff = q[n.axis] - n.p[n.axis];
     // Left holds coordinates <= the split, right >= it (insert: < goes left; build: nth_element).
     const std::uint32_t near = diff < 0.0f ? n.left : n.right;
     const std::uint32_t far = diff < 0.0f ? n.right : n.left;
-    if (near != kNil) knn(near, below, q, max_d2, heap);
-    if (far != kNil) {
-      const float d_plane = diff * diff;
-      if (d_plane <= max_d2 && !(heap.full() && d_plane >= heap.worst())) {
-        knn(far, below, q, max_d2, heap);
-      }
-    }
+    if (near != kNil) knn(near, below, q, heap);
+    if (far != kNil && diff * diff <= heap.limit()) knn(far, below, q, heap);
   }
 
+  /// Depth of the equivalent point-per-node tree: a bucket of n points counts as the
+  /// ceil(log2(n + 1)) levels of the balanced subtree it stands for.
   std::size_t depth(std::uint32_t idx) const {
     if (idx == kNil) return 0;
+    if (nodes[idx].is_bucket()) return static_cast<std::size_t>(std::bit_width(nodes[idx].size));
     return 1 + std::max(depth(nodes[idx].left), depth(nodes[idx].right));
   }
 };
 
 namespace {
+/// Buckets build_range() makes for n points (one call per bucket).
+std::size_t buckets_for(std::size_t n) {
+  if (n == 0) return 0;
+  if (n <= kBucketCapacity) return 1;
+  return buckets_for(n / 2) + buckets_for(n - n / 2 - 1);
+}
 HalfOpenBox to_region(const Eigen::AlignedBox3f& box) {
   return {to_p3(box.min()), to_p3(box.max())};
 }
@@ -656,13 +885,17 @@ void IkdTree::build(std::span<const Eigen::Vector3f> points) {
   Impl& m = *impl_;
   m.nodes.clear();
   m.free_list.clear();
+  m.buckets.clear();
+  m.free_buckets.clear();
   m.root = kNil;
-  std::vector<P3> pts;
+  std::vector<Stored> pts;
   pts.reserve(points.size());
   for (const auto& p : points) {
-    if (finite(p)) pts.push_back(to_p3(p));
+    if (finite(p)) pts.push_back({to_p3(p), 0});
   }
-  m.nodes.reserve(pts.size());
+  const std::size_t bucket_count = buckets_for(pts.size());
+  m.buckets.reserve(bucket_count);
+  m.nodes.reserve(2 * bucket_count);  // a bucket node each, and one internal node fewer
   m.root = m.build_range(pts.data(), pts.data() + pts.size());
 }
 
@@ -704,14 +937,14 @@ void IkdTree::knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResu
   const float max_d2 =
       max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
   // Never more than the tree holds: a huge k must not become a huge allocation.
-  KnnHeap heap(std::min(static_cast<std::size_t>(k), size()));
-  m.knn(m.root, kNone, query, max_d2, heap);
+  KnnHeap heap(std::min(static_cast<std::size_t>(k), size()), max_d2);
+  m.knn(m.root, kNone, query, heap);
   const auto found = heap.sorted();
   out.points.reserve(found.size());
   out.sq_dist_m2.reserve(found.size());
-  for (const auto& [d2, idx] : found) {
-    out.points.push_back(to_vec(m.nodes[idx].p));
-    out.sq_dist_m2.push_back(d2);
+  for (const Candidate& c : found) {
+    out.points.push_back(to_vec(c.p));
+    out.sq_dist_m2.push_back(c.d2);
   }
 }
 
@@ -732,13 +965,13 @@ std::size_t IkdTree::size() const {
 std::vector<Eigen::Vector3f> IkdTree::flatten() const {
   std::vector<Eigen::Vector3f> out;
   out.reserve(size());
-  impl_->collect_if(impl_->root, kNone, reader_point_valid, out);
+  impl_->collect_if(impl_->root, kNone, point_valid, out);
   return out;
 }
 
 std::vector<Eigen::Vector3f> IkdTree::restorable_points() const {
   std::vector<Eigen::Vector3f> out;
-  impl_->collect_if(impl_->root, kNone, reader_point_restorable, out);
+  impl_->collect_if(impl_->root, kNone, point_restorable, out);
   return out;
 }
 
@@ -750,9 +983,11 @@ IkdTreeStats IkdTree::stats() const {
   s.depth = m.depth(m.root);
   s.rebuilds = m.rebuilds;
   s.rebuilt_points = m.rebuilt_points;
-  s.memory_bytes = m.nodes.capacity() * sizeof(Node) +
-                   m.free_list.capacity() * sizeof(std::uint32_t) +
-                   m.scratch.capacity() * sizeof(P3);
+  s.leaf_buckets = m.buckets.size() - m.free_buckets.size();
+  s.memory_bytes =
+      m.nodes.capacity() * sizeof(Node) + m.free_list.capacity() * sizeof(std::uint32_t) +
+      m.buckets.capacity() * sizeof(Bucket) + m.free_buckets.capacity() * sizeof(std::uint32_t) +
+      m.scratch.capacity() * sizeof(P3) + m.relay.capacity() * sizeof(Stored);
   return s;
 }
 

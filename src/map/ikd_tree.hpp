@@ -43,9 +43,12 @@ struct KnnResult {
 
 /// Shape statistics (tests, benchmarks, logging).
 struct IkdTreeStats {
-  std::size_t valid_points = 0;    ///< size()
-  std::size_t stored_nodes = 0;    ///< nodes in the tree, lazily deleted ones included
-  std::size_t depth = 0;           ///< longest root-to-leaf path in nodes (0: empty)
+  std::size_t valid_points = 0;  ///< size()
+  std::size_t stored_nodes = 0;  ///< points stored in the tree, lazily deleted ones included
+  /// Longest root-to-leaf path of the equivalent point-per-node tree (0: empty): a leaf
+  /// bucket of n points counts as the ceil(log2(n + 1)) levels of a balanced subtree of n.
+  std::size_t depth = 0;
+  std::size_t leaf_buckets = 0;    ///< leaf buckets (internal nodes hold one point each)
   std::size_t rebuilds = 0;        ///< partial rebuilds since construction
   std::size_t rebuilt_points = 0;  ///< points re-laid by those rebuilds
   std::size_t memory_bytes = 0;    ///< heap held by the node pool and scratch buffers
@@ -80,7 +83,9 @@ class IkdTree {
   /// physically dropped yet. Points removed by downsampling are never brought back.
   /// Returns points restored.
   std::size_t restore_box(const Eigen::AlignedBox3f& box);
-  /// k nearest valid points within max_dist_m (<= 0: unbounded), nearest first.
+  /// k nearest valid points within max_dist_m (<= 0: unbounded), nearest first. Equal
+  /// distances are ordered by the coordinates (x, then y, then z; -0 before +0), so the result
+  /// depends only on the valid points and the query, never on the tree's layout or history.
   void knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResult& out) const;
   /// Appends every valid point inside the half-open box [min, max) to `out`.
   void box_search(const Eigen::AlignedBox3f& box, std::vector<Eigen::Vector3f>& out) const;

@@ -46,15 +46,33 @@ TimingSummary summarise(const std::vector<double>& v) {
   return t;
 }
 
-const std::vector<std::string> kCsvColumns = {
-    "t_s",           "status",           "flags",
-    "packets",       "raw_points",       "preprocessed",
-    "downsampled",   "effective",        "iterations",
-    "converged",     "min_eig_position", "min_eig_rotation",
-    "preprocess_ms", "propagate_ms",     "deskew_ms",
-    "update_ms",     "map_ms",           "total_ms",
-    "map_points",    "imu_samples",      "downsample_ms",
-    "cpu_ms"};
+const std::vector<std::string> kCsvColumns = {"t_s",
+                                              "status",
+                                              "flags",
+                                              "packets",
+                                              "raw_points",
+                                              "preprocessed",
+                                              "downsampled",
+                                              "effective",
+                                              "iterations",
+                                              "converged",
+                                              "min_eig_position",
+                                              "min_eig_rotation",
+                                              "preprocess_ms",
+                                              "propagate_ms",
+                                              "deskew_ms",
+                                              "update_ms",
+                                              "map_ms",
+                                              "total_ms",
+                                              "map_points",
+                                              "imu_samples",
+                                              "downsample_ms",
+                                              "cpu_ms",
+                                              "weak_axis_x",
+                                              "weak_axis_y",
+                                              "weak_axis_z",
+                                              "weak_axis_information",
+                                              "weak_axis_facing_points"};
 
 }  // namespace
 
@@ -111,7 +129,12 @@ ReplaySummary run_replay(const ReplayOptions& options) {
            static_cast<double>(r.map_points),
            static_cast<double>(o.imu_samples_fed),
            tm.downsample_us * 1e-3,
-           o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3};
+           o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3,
+           r.weak_axis_position.x(),
+           r.weak_axis_position.y(),
+           r.weak_axis_position.z(),
+           r.weak_axis_information,
+           static_cast<double>(r.weak_axis_facing_points)};
     csv.write_row(row);
     total.push_back(total_ms);
     cpu.push_back(o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3);

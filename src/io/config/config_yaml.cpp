@@ -259,6 +259,7 @@ void read_mapping(SectionReader r, FrlioConfig& c) {
   r.get("residual_gate_factor", e.residual_gate_factor);
   r.get("init_insert_time", e.init_insert_time_s);
   r.get("max_imu_gap", e.max_imu_gap_s);
+  r.get("degeneracy_min_facing_information", e.degeneracy_min_facing_information);
   r.get("degeneracy_min_eig_position", e.degeneracy_min_eig_position);
   r.get("degeneracy_min_eig_rotation", e.degeneracy_min_eig_rotation);
   int buffer = static_cast<int>(e.max_imu_buffer);
@@ -545,6 +546,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("residual_gate_factor", number(e.residual_gate_factor));
   w.kv("init_insert_time", number(e.init_insert_time_s), "s");
   w.kv("max_imu_gap", number(e.max_imu_gap_s), "s");
+  w.kv("degeneracy_min_facing_information", number(e.degeneracy_min_facing_information));
   w.kv("degeneracy_min_eig_position", number(e.degeneracy_min_eig_position));
   w.kv("degeneracy_min_eig_rotation", number(e.degeneracy_min_eig_rotation));
   w.kv("max_imu_buffer", std::to_string(e.max_imu_buffer));
