@@ -32,11 +32,11 @@ struct ReplayArgs {
   std::string propagation;  // single_step | integrated (overrides flight.propagation)
   double alpha = -1;        // overrides flight.alpha
   bool no_cloud = false;
-  bool imu_fifo = false;
+  bool imu_fifo = true;
   int imu_cpu = -1;
-  double imu_spin_us = 0;
+  double imu_spin_us = 500;
   double player_spin_us = 200;
-  bool player_fifo = false;
+  bool player_fifo = true;
 };
 
 /// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
@@ -81,6 +81,10 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   opt.player_fifo = args.player_fifo;
   auto bar = std::make_shared<ProgressBar>();
   if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
+  opt.log = [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  };
   const flight::FlightParams fp = output::runtime_params(config).flight;
   std::printf(
       "flight layer: %s, %s propagation, alpha %.3f (EMA cutoff %.2f Hz at 200 Hz)\n",
@@ -186,14 +190,14 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
   cmd->add_option("--alpha", args->alpha, "EMA/SLERP factor (overrides flight.alpha)")
       ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--no-cloud", args->no_cloud, "Do not record /cloud_registered in the output bag");
-  cmd->add_flag("--imu-fifo", args->imu_fifo,
-                "With --realtime: run the IMU thread under SCHED_FIFO (root or CAP_SYS_NICE; a "
-                "refusal is reported)");
+  cmd->add_flag("--imu-fifo,!--no-imu-fifo", args->imu_fifo,
+                "With --realtime: run the IMU thread under SCHED_FIFO (default; needs root or "
+                "CAP_SYS_NICE, a refusal is logged and the thread runs normally)");
   cmd->add_option("--imu-cpu", args->imu_cpu, "With --realtime: pin the IMU thread to this CPU");
   cmd->add_option("--imu-spin-us", args->imu_spin_us,
-                  "With --realtime: the IMU thread polls for samples from this long before to this "
-                  "long after each expected arrival instead of blocking (0 = block; costs about "
-                  "2·window/period of a core)")
+                  "With --realtime: the IMU thread polls for samples from this long before each "
+                  "expected arrival until it comes (at most 4x this long after) instead of "
+                  "blocking (0 = block; costs about window/period of a core: 10 % at 500)")
       ->check(CLI::Range(0.0, 2000.0))
       ->capture_default_str();
   cmd->add_option("--player-spin-us", args->player_spin_us,
@@ -201,9 +205,10 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
                   "(sensor-clock precision; 0 = sleep only)")
       ->check(CLI::Range(0.0, 5000.0))
       ->capture_default_str();
-  cmd->add_flag("--player-fifo", args->player_fifo,
-                "With --realtime: run the bag player under SCHED_FIFO (below the IMU thread), so "
-                "machine load does not delay the arrivals: it stands in for a sensor's clock");
+  cmd->add_flag("--player-fifo,!--no-player-fifo", args->player_fifo,
+                "With --realtime: run the bag player under SCHED_FIFO (default, below the IMU "
+                "thread), so machine load does not delay the arrivals: it stands in for a sensor's "
+                "clock");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

@@ -31,8 +31,9 @@ struct RunArgs {
   std::string lidar_msg = "auto";
   bool best_effort = false;
   bool quiet = false;
-  bool imu_fifo = false;
+  bool imu_fifo = true;
   int imu_cpu = -1;
+  double imu_spin_us = 0;
 };
 
 std::string counters_json(const node::InputCounters& c) {
@@ -47,9 +48,9 @@ std::string counters_json(const node::InputCounters& c) {
          ", \"dropped_points\": " + std::to_string(c.dropped_points) + "}";
 }
 
-std::string node_report_json(const node::NodeReport& r) {
+std::string node_report_json(const node::NodeReport& r, const runtime::RunReport& run) {
   const node::OutputCounters& o = r.outputs;
-  const runtime::LatencySummary& l = r.receive_to_write;
+  const runtime::LatencySummary& l = run.imu_to_publish;
   char latency[256];
   std::snprintf(latency, sizeof latency,
                 "{\"count\": %llu, \"p50_us\": %.1f, \"p99_us\": %.1f, \"p999_us\": %.1f, "
@@ -64,7 +65,7 @@ std::string node_report_json(const node::NodeReport& r) {
          ",\n  \"diagnostics_published\": " + std::to_string(r.diagnostics_published) +
          ",\n  \"final_health\": \"" +
          (o.has_output ? std::string(flight::to_string(o.health)) : "none") +
-         "\",\n  \"imu_receive_to_odom_write\": " + latency + "\n}\n";
+         "\",\n  \"imu_arrival_to_publish\": " + latency + "\n}\n";
 }
 
 void print_inputs(const node::InputCounters& c) {
@@ -98,6 +99,7 @@ int run(const RunArgs& a) {
   opt.sink.px4_options.world_is_north_aligned = a.px4_north_aligned;
   opt.imu_thread_fifo = a.imu_fifo;
   opt.imu_thread_cpu = a.imu_cpu;
+  opt.imu_spin_window_ns = static_cast<int64_t>(a.imu_spin_us * 1e3);
 
   dds::ParticipantOptions p;
   p.domain_id = a.domain;
@@ -109,8 +111,9 @@ int run(const RunArgs& a) {
       "frlio run: domain %u%s, %s + %s -> /odom /tf /path /cloud_registered /diagnostics%s\n",
       a.domain, a.localhost ? " (localhost)" : "", cfg.config.common.lid_topic.c_str(),
       cfg.config.common.imu_topic.c_str(), a.px4 ? " /fmu/in/vehicle_visual_odometry" : "");
-  std::fflush(stdout);
   live.start();
+  std::printf("frlio run: IMU thread: %s\n", live.imu_thread_setup().c_str());
+  std::fflush(stdout);
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -145,13 +148,13 @@ int run(const RunArgs& a) {
       static_cast<unsigned long long>(nr.outputs.px4),
       static_cast<unsigned long long>(nr.outputs.write_errors),
       nr.outputs.has_output ? std::string(flight::to_string(nr.outputs.health)).c_str() : "none");
-  std::printf("  IMU received -> /odom written: %s\n",
-              runtime::to_string(nr.receive_to_write).c_str());
+  std::printf("  IMU received -> published: %s\n",
+              runtime::to_string(report.imu_to_publish).c_str());
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     std::ofstream(a.out + "/run_report.md") << runtime::to_markdown(report);
     std::ofstream(a.out + "/run_report.json") << runtime::to_json(report);
-    std::ofstream(a.out + "/node_report.json") << node_report_json(nr);
+    std::ofstream(a.out + "/node_report.json") << node_report_json(nr, report);
     std::ofstream(a.out + "/config.yaml") << io::to_yaml(cfg.config);
     std::printf("  wrote %s/{run_report.md, run_report.json, node_report.json, config.yaml}\n",
                 a.out.c_str());
@@ -192,8 +195,16 @@ void add_run_command(CLI::App& app, CommandStatus& status) {
   cmd->add_flag("--best-effort", args->best_effort,
                 "subscribe the sensors best effort (matches reliable and best-effort drivers)");
   cmd->add_flag("--quiet,-q", args->quiet, "no status line every second");
-  cmd->add_flag("--imu-fifo", args->imu_fifo, "SCHED_FIFO for the IMU thread (needs privileges)");
+  cmd->add_flag("--imu-fifo,!--no-imu-fifo", args->imu_fifo,
+                "SCHED_FIFO for the IMU thread (default; needs root or CAP_SYS_NICE, a refusal is "
+                "logged and the thread runs normally)");
   cmd->add_option("--imu-cpu", args->imu_cpu, "pin the IMU thread to this CPU");
+  cmd->add_option("--imu-spin-us", args->imu_spin_us,
+                  "the IMU thread polls from this long before each expected sample until it comes "
+                  "(at most 4x this long after) instead of blocking (0 = block; costs about "
+                  "window/period of a core)")
+      ->check(CLI::Range(0.0, 2000.0))
+      ->capture_default_str();
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

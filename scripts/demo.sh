@@ -19,18 +19,24 @@ log() { printf '\n== %s\n' "$*"; }
 # Waits for every background job and fails if any failed (plain `wait` ignores their status).
 wait_all() { local pid; for pid in $(jobs -p); do wait "$pid"; done; }
 
+# The simulator's default rotor vibration (1 m/s² per harmonic) gives single-step v_z only
+# ~1.3 m/s peak-to-peak; the paper's real flight shows 6.6 m/s. The vibration study flies the same
+# figure-eight at the paper's level (6 m/s² per harmonic: single-step 6.8 m/s here) as well.
+paper_vibration="${DEMO_PAPER_VIBRATION:-6}"
 log "simulating ${duration} s arena figure-eight flights (seed 1)"
 "$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
   --out "$out/flight" &
 "$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
   --lidar-dropout "${dropout_start}:1.5" --out "$out/flight_dropout" &
+"$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
+  --vibration-acc "$paper_vibration" --out "$out/flight_paper_vibration" &
 wait_all
 
 # The real-time replays run one after another, each alone on the machine: two at once on 2 cores
 # measure the contention, not the runtime. The IMU thread runs under SCHED_FIFO (a refusal is
 # reported in the run report) and polls ± ${imu_spin_us} µs around each expected sample; the bag
 # player, which stands in for the sensor's clock, runs under SCHED_FIFO below it.
-imu_spin_us="${DEMO_IMU_SPIN_US:-200}"
+imu_spin_us="${DEMO_IMU_SPIN_US:-500}"
 realtime=(--realtime --imu-fifo --player-fifo --imu-spin-us "$imu_spin_us" --quiet --no-cloud)
 log "replaying: flight-ready (real time, threaded; ${duration} s each, one after the other)"
 "$frlio" replay "$out/flight" "${realtime[@]}" --out "$out/ready" > "$out/ready.log"
@@ -40,6 +46,11 @@ log "replaying: baseline and single-step (deterministic)"
 "$frlio" replay "$out/flight" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline" > "$out/baseline.log" &
 "$frlio" replay "$out/flight_dropout" --flight --mode scan_rate --quiet --no-cloud --out "$out/baseline_dropout" > "$out/baseline_dropout.log" &
 "$frlio" replay "$out/flight" --flight --propagation single_step --quiet --no-cloud --out "$out/single_step" > "$out/single_step.log" &
+wait_all
+log "replaying: the vibration study (paper-level vibration; deterministic)"
+vib="$out/flight_paper_vibration"
+"$frlio" replay "$vib" --flight --propagation single_step --quiet --no-cloud --out "$out/vibration_single_step" > "$out/vibration_single_step.log" &
+"$frlio" replay "$vib" --flight --quiet --no-cloud --out "$out/vibration_integrated" > "$out/vibration_integrated.log" &
 wait_all
 
 gt="$out/flight/ground_truth_imu.tum"
@@ -57,6 +68,13 @@ log "evaluating"
 "$frlio" eval --est "$out/baseline_dropout/odometry.tum" --label baseline \
   --est "$out/ready_dropout/odometry.tum" --label flight-ready \
   --gt "$gt" --dropout "${dropout_start}:${dropout_end}" --out "$out/eval_dropout" | tee "$out/eval_dropout.txt"
+
+log "vibration study: the same flight at the paper's vibration level (${paper_vibration} m/s² per rotor harmonic)"
+"$frlio" eval --est "$out/vibration_single_step/odometry.tum" --label single-step \
+  --est "$out/vibration_integrated/odometry.tum" --label integrated \
+  --est-vel "$out/vibration_single_step/odometry.csv" --est-vel "$out/vibration_integrated/odometry.csv" \
+  --gt "$vib/ground_truth_imu.tum" --gt-vel "$vib/ground_truth_velocity.csv" --no-plots \
+  --out "$out/eval_vibration" | tee "$out/eval_vibration.txt"
 
 log "real-time behaviour of the flight-ready run (threaded runtime)"
 cat "$out/ready/run_report.md"

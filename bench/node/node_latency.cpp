@@ -96,13 +96,20 @@ void row(const char* what, const LatencySummary& s) {
 int main(int argc, char** argv) {
   double duration_s = 20.0;
   uint64_t seed = 3;
+  frlio::node::LiveNodeOptions node_options;  // IMU thread SCHED_FIFO when permitted
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--duration") && k + 1 < argc) {
       duration_s = std::atof(argv[++k]);
     } else if (!std::strcmp(argv[k], "--seed") && k + 1 < argc) {
       seed = std::strtoull(argv[++k], nullptr, 10);
+    } else if (!std::strcmp(argv[k], "--imu-spin-us") && k + 1 < argc) {
+      node_options.imu_spin_window_ns = static_cast<int64_t>(std::atof(argv[++k]) * 1e3);
+    } else if (!std::strcmp(argv[k], "--no-imu-fifo")) {
+      node_options.imu_thread_fifo = false;
     } else {
-      std::fprintf(stderr, "usage: node_latency [--duration S] [--seed N]\n");
+      std::fprintf(stderr,
+                   "usage: node_latency [--duration S] [--seed N] [--imu-spin-us W] "
+                   "[--no-imu-fifo]\n");
       return 2;
     }
   }
@@ -123,8 +130,9 @@ int main(int argc, char** argv) {
 
   frlio::dds::Participant participant(opts);
   const frlio::io::ConfigLoadResult cfg = frlio::io::load_default_config();
-  frlio::node::LiveNode node(participant, cfg.config, {});
+  frlio::node::LiveNode node(participant, cfg.config, node_options);
   node.start();
+  std::printf("IMU thread: %s\n", node.imu_thread_setup().c_str());
   TransportListener imu_listener(participant, "/livox/imu", "sensor_msgs/msg/Imu");
   TransportListener odom_listener(participant, "/odom", "nav_msgs/msg/Odometry");
   int status = 0;
@@ -147,10 +155,22 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(rr.missed),
       static_cast<long long>(rr.pipeline.scans_processed));
   std::printf("| latency | n | p50 µs | p99 µs | p99.9 µs | max µs |\n|---|---|---|---|---|---|\n");
-  row("IMU received → /odom written (node)", nr.receive_to_write);
-  row("IMU push → sink returned (runtime)", rr.imu_to_publish);
+  row("IMU received → published (sink returned)", rr.imu_to_publish);
+  row("  of which received → taken by the IMU thread", rr.imu_wait);
+  row("  of which taken → published", rr.imu_processing);
   row("driver publish → receive, /livox/imu (2 processes)", imu_listener.summary());
   row("/odom write → listener receive (same process)", odom_listener.summary());
+  row("    stage: apply a new anchor (each one)", rr.imu_anchor);
+  row("    stage: propagate + filter", rr.imu_propagate);
+  row("    stage: sink (/odom, /tf written)", rr.imu_sink);
   row("scan processing (mapping thread)", rr.scan_total);
+  const frlio::runtime::ThreadUsage& u = rr.imu_thread_usage;
+  std::printf(
+      "\nIMU thread: %s; page faults %ld, context switches %ld voluntary / %ld involuntary; "
+      "anchors applied between samples %llu of %llu\n",
+      rr.imu_thread_fifo ? "SCHED_FIFO" : "normal scheduling", u.minor_faults + u.major_faults,
+      u.voluntary_switches, u.involuntary_switches,
+      static_cast<unsigned long long>(rr.anchors_while_waiting),
+      static_cast<unsigned long long>(rr.propagator.anchors_taken));
   return 0;
 }

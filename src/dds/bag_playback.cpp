@@ -72,7 +72,11 @@ PlayReport play_bag(Participant& participant, io::BagReader& bag, const PlayOpti
     for (auto& [name, p] : played) {
       const EndpointStatus st = p.publisher->status();
       if (st.incompatible_qos_total > 0) {
-        report.match_warning = "QoS mismatch on " + name + ": " + st.incompatible_policy;
+        // The same wording and hint as wait_for_match gives a subscriber.
+        report.match_warning = "QoS mismatch on " + name + ": " + st.incompatible_policy + " (" +
+                               std::to_string(st.incompatible_qos_total) +
+                               " incompatible reader(s))";
+        if (!st.incompatible_detail.empty()) report.match_warning += "; " + st.incompatible_detail;
         break;
       }
     }

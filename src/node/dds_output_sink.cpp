@@ -28,8 +28,8 @@ std::unique_ptr<dds::Publisher> make_publisher(
 }  // namespace
 
 DdsOutputSink::DdsOutputSink(dds::Participant& participant, const SinkOptions& options,
-                             ArrivalLog* arrivals, runtime::OutputSink* observer)
-    : options_(options), arrivals_(arrivals), observer_(observer) {
+                             runtime::OutputSink* observer)
+    : options_(options), observer_(observer) {
   odom_ = make_publisher<io::msg::Odometry>(participant, options.odom_topic);
   if (options.publish_tf) tf_ = make_publisher<io::msg::TFMessage>(participant, options.tf_topic);
   if (options.publish_path) path_ = make_publisher<io::msg::Path>(participant, options.path_topic);
@@ -47,18 +47,12 @@ void DdsOutputSink::count_write(const dds::PublishResult& r) {
   if (!r.ok) write_errors_.fetch_add(1, std::memory_order_relaxed);
 }
 
-void DdsOutputSink::on_odometry(const flight::FlightOutput& out) {
+void DdsOutputSink::on_odometry(const flight::FlightOutput& out, int64_t arrival_wall_ns) {
   count_write(odom_->publish(output::to_odometry(out, options_.frames)));
   odometry_.fetch_add(1, std::memory_order_relaxed);
-  // Latency ends when /odom is on the wire; TF and PX4 follow it.
+  // The diagnostics' latency ends when /odom is on the wire; TF and PX4 follow it.
   const int64_t written_ns = runtime::wall_now_ns();
-  std::optional<int64_t> arrival;
-  if (arrivals_ != nullptr) arrival = arrivals_->take(out.t_ns);
-  if (arrival) {
-    receive_to_write_.record_ns(written_ns - *arrival);
-    std::lock_guard<std::mutex> lock(window_mutex_);
-    if (window_ns_.size() < 100'000) window_ns_.push_back(written_ns - *arrival);
-  }
+  const bool has_arrival = arrival_wall_ns != 0;
   if (tf_) count_write(tf_->publish(output::to_tf(out, options_.frames)));
   if (px4_) {
     const int64_t now_ns = system_now_ns();
@@ -67,9 +61,9 @@ void DdsOutputSink::on_odometry(const flight::FlightOutput& out) {
     // PX4 compares timestamp_sample with its own (agent-synchronised) clock: a sensor clock that
     // is not the system clock (Livox without PTP counts from power-up) would read as a huge
     // delay, so then use the sample's arrival on the system clock instead.
-    if (std::llabs(out.t_ns - now_ns) > 1'000'000'000 && arrival) {
+    if (std::llabs(out.t_ns - now_ns) > 1'000'000'000 && has_arrival) {
       vo.timestamp_sample =
-          static_cast<uint64_t>((now_ns - (runtime::wall_now_ns() - *arrival)) / 1000);
+          static_cast<uint64_t>((now_ns - (runtime::wall_now_ns() - arrival_wall_ns)) / 1000);
     }
     count_write(px4_->publish(vo));
     px4_count_.fetch_add(1, std::memory_order_relaxed);
@@ -81,8 +75,10 @@ void DdsOutputSink::on_odometry(const flight::FlightOutput& out) {
     latest_.last_t_ns = out.t_ns;
     latest_.correction_age_s = out.correction_age_s;
     latest_.reset_counter = out.reset_counter;
+    if (has_arrival && window_ns_.size() < 100'000)
+      window_ns_.push_back(written_ns - arrival_wall_ns);
   }
-  if (observer_ != nullptr) observer_->on_odometry(out);
+  if (observer_ != nullptr) observer_->on_odometry(out, arrival_wall_ns);
 }
 
 void DdsOutputSink::on_path(const std::vector<runtime::PathPose>& poses) {
@@ -119,7 +115,7 @@ OutputCounters DdsOutputSink::counters() const {
 std::vector<int64_t> DdsOutputSink::take_latency_window() {
   std::vector<int64_t> out;
   out.reserve(1024);
-  std::lock_guard<std::mutex> lock(window_mutex_);
+  std::lock_guard<std::mutex> lock(latest_mutex_);
   out.swap(window_ns_);
   return out;
 }

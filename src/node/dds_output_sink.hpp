@@ -14,9 +14,7 @@
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
 #include "dds/px4_conversion.hpp"
-#include "node/arrival_log.hpp"
 #include "output/ros_messages.hpp"
-#include "runtime/latency_histogram.hpp"
 #include "runtime/output_sink.hpp"
 
 namespace frlio::node {
@@ -51,38 +49,33 @@ struct OutputCounters {
 
 class DdsOutputSink : public runtime::OutputSink {
  public:
-  /// `arrivals` (optional) holds the IMU receive times for the receive → write latency;
   /// `observer` (optional) also gets every callback, after the DDS write (tests, recording).
   /// Throws dds::DdsError when a topic cannot be created.
   DdsOutputSink(dds::Participant& participant, const SinkOptions& options,
-                ArrivalLog* arrivals = nullptr, runtime::OutputSink* observer = nullptr);
+                runtime::OutputSink* observer = nullptr);
 
-  void on_odometry(const flight::FlightOutput& out) override;          // IMU thread
+  void on_odometry(const flight::FlightOutput& out,
+                   int64_t arrival_wall_ns) override;                  // IMU thread
   void on_path(const std::vector<runtime::PathPose>& poses) override;  // path thread
   void on_scan(const pipeline::ScanOutput& scan) override;             // mapping thread
 
   [[nodiscard]] OutputCounters counters() const;
-  /// IMU receive → /odom written latencies since the previous call (ns), for the diagnostics.
+  /// IMU received → /odom written latencies since the previous call (ns), for the diagnostics.
+  /// (The whole run's distribution is the run report's IMU arrival → publish.)
   [[nodiscard]] std::vector<int64_t> take_latency_window();
-  /// The same latency over the whole run; read after the runtime stopped.
-  [[nodiscard]] const runtime::LatencyHistogram& receive_to_write() const {
-    return receive_to_write_;
-  }
 
  private:
   void count_write(const dds::PublishResult& r);
 
   SinkOptions options_;
-  ArrivalLog* arrivals_;
   runtime::OutputSink* observer_;
   std::unique_ptr<dds::Publisher> odom_, tf_, path_, cloud_, px4_;
 
   std::atomic<uint64_t> odometry_{0}, px4_count_{0}, paths_{0}, clouds_{0}, write_errors_{0};
-  mutable std::mutex latest_mutex_;  // newest output's health fields (a few scalars)
-  OutputCounters latest_;
-  std::mutex window_mutex_;
-  std::vector<int64_t> window_ns_;
-  runtime::LatencyHistogram receive_to_write_;  // IMU thread only
+  // One lock per output, held for a few stores; the diagnostics thread takes it once a second.
+  mutable std::mutex latest_mutex_;
+  OutputCounters latest_;           // newest output's health fields (a few scalars)
+  std::vector<int64_t> window_ns_;  // latencies since the last take_latency_window()
 };
 
 /// CLOCK_REALTIME in ns (the clock ROS 2 stamps with; PX4's timestamp base through the agent).

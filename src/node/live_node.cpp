@@ -90,11 +90,12 @@ LiveNode::LiveNode(dds::Participant& participant, const io::FrlioConfig& config,
   sink_options.frames = {config.publish.odom_frame, config.publish.body_frame};
   sink_options.publish_path = sink_options.publish_path && config.publish.path_en;
   sink_options.publish_cloud = sink_options.publish_cloud && config.publish.scan_publish_en;
-  sink_ = std::make_unique<DdsOutputSink>(participant, sink_options, &arrivals_, options.observer);
+  sink_ = std::make_unique<DdsOutputSink>(participant, sink_options, options.observer);
 
   runtime::RuntimeParams params = output::runtime_params(config);
   params.imu_thread_fifo = options.imu_thread_fifo;
   params.imu_thread_cpu = options.imu_thread_cpu;
+  params.imu_spin_window_ns = options.imu_spin_window_ns;
   runtime_ =
       std::make_unique<runtime::FlightRuntime>(pipeline::pipeline_params(config), params, *sink_);
 
@@ -174,8 +175,7 @@ void LiveNode::imu_loop() {
     const int64_t arrival_ns = runtime::wall_now_ns();
     for (const io::msg::Imu& m : batch) {
       const core::ImuSample sample = to_imu_input(m);
-      arrivals_.record(sample.t_ns, arrival_ns);
-      runtime_->push_imu(sample);
+      runtime_->push_imu(sample, arrival_ns);
       ++imu_->local.accepted;
     }
     imu_->publish_counters();
@@ -293,7 +293,6 @@ NodeReport LiveNode::node_report() const {
   r.imu = imu_->snapshot();
   r.lidar = lidar_->snapshot();
   r.outputs = sink_->counters();
-  r.receive_to_write = sink_->receive_to_write().summary();
   r.diagnostics_published = diagnostics_published_;
   return r;
 }

@@ -16,7 +16,6 @@
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
 #include "io/config/frlio_config.hpp"
-#include "node/arrival_log.hpp"
 #include "node/dds_output_sink.hpp"
 #include "node/node_status.hpp"
 #include "node/sensor_inputs.hpp"
@@ -47,8 +46,13 @@ struct LiveNodeOptions {
   SinkOptions sink;  ///< frames default to the config's publish.odom_frame / body_frame
   std::string diagnostics_topic = "/diagnostics";
   double diagnostics_period_s = 1.0;
-  bool imu_thread_fifo = false;
+  /// SCHED_FIFO for the runtime's IMU thread when permitted (a refusal: normal scheduling, said
+  /// by imu_thread_setup() and the run report).
+  bool imu_thread_fifo = true;
   int imu_thread_cpu = -1;
+  /// > 0: the IMU thread polls ± this around each expected sample instead of blocking
+  /// (RuntimeParams::imu_spin_window_ns).
+  int64_t imu_spin_window_ns = 0;
   /// Also receives every runtime output after the DDS write (tests, recording). Not owned.
   runtime::OutputSink* observer = nullptr;
 };
@@ -57,7 +61,6 @@ struct LiveNodeOptions {
 struct NodeReport {
   InputCounters imu, lidar;
   OutputCounters outputs;
-  runtime::LatencySummary receive_to_write;  ///< IMU received → /odom written, whole run
   uint64_t diagnostics_published = 0;
 };
 
@@ -76,6 +79,8 @@ class LiveNode {
   /// except the node's own).
   void stop();
 
+  /// After start(): how the IMU thread runs (FlightRuntime::imu_thread_setup()).
+  [[nodiscard]] std::string imu_thread_setup() const { return runtime_->imu_thread_setup(); }
   /// Current status over the last diagnostics window (any thread).
   [[nodiscard]] NodeStatus status() const;
   /// Valid after stop().
@@ -93,7 +98,6 @@ class LiveNode {
   io::FrlioConfig config_;
   LiveNodeOptions options_;
   dds::Participant& participant_;
-  ArrivalLog arrivals_;
   std::unique_ptr<DdsOutputSink> sink_;
   std::unique_ptr<runtime::FlightRuntime> runtime_;
   std::unique_ptr<Input> imu_, lidar_;

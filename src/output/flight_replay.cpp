@@ -1,6 +1,7 @@
 // run_flight_replay: wiring of BagSource → runtime → RecordingSink.
 #include "output/flight_replay.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,12 +41,25 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   rec_options.frames.body = cfg.publish.body_frame;
   rec_options.record_clouds = options.record_clouds;
   rec_options.wall_times = options.realtime;
+  // One output per IMU sample at most (without an index count, assume up to 400 Hz), capped so a
+  // damaged index cannot ask for more than ~230 MB up front (22 min at 200 Hz).
+  constexpr double kMaxPrefaulted = 1 << 18;
+  const double expected =
+      source.imu_message_count() > 0
+          ? static_cast<double>(source.imu_message_count())
+          : std::max(0.0, static_cast<double>(source.duration_ns()) * 1e-9 * 400.0);
+  rec_options.expected_outputs = static_cast<std::size_t>(std::min(expected, kMaxPrefaulted)) + 1;
   RecordingSink sink(rec_options);
 
   runtime::RunReport report;
   if (options.realtime) {
     runtime::FlightRuntime rt(pipeline_params, params, sink);
     rt.start();
+    if (options.log) {
+      options.log("IMU thread: " + rt.imu_thread_setup() + "; player: " +
+                  (options.player_fifo ? "SCHED_FIFO requested (below the IMU thread)"
+                                       : "normal scheduling"));
+    }
     runtime::PlayerOptions player_options;
     player_options.rate = options.rate;
     player_options.spin_tail_ns = options.player_spin_tail_ns;

@@ -18,13 +18,22 @@ struct FlightReplayOptions {
   bool realtime = false;  ///< play at recorded timing into the threaded runtime
   double rate = 1.0;      ///< realtime speed factor
   bool record_clouds = true;
-  bool imu_thread_fifo = false;    ///< realtime: SCHED_FIFO for the IMU thread (needs privileges)
-  int imu_thread_cpu = -1;         ///< realtime: pin the IMU thread to this CPU
-  int64_t imu_spin_window_ns = 0;  ///< realtime: IMU thread polls ± this around arrivals
+  /// realtime: SCHED_FIFO for the IMU thread when permitted (root or CAP_SYS_NICE; a refusal is
+  /// logged and the thread runs normally).
+  bool imu_thread_fifo = true;
+  int imu_thread_cpu = -1;  ///< realtime: pin the IMU thread to this CPU
+  /// realtime: the IMU thread polls ± this around each expected arrival instead of blocking: a
+  /// wake-up from a sleep is 50 µs median and up to ms late on a VM; ±500 µs took 98 % of the
+  /// samples by polling here, for ~10 % of one core.
+  int64_t imu_spin_window_ns = 500'000;
   int64_t player_spin_tail_ns = 200'000;  ///< realtime: the player polls this long before a due
                                           ///< message instead of sleeping
-  bool player_fifo = false;  ///< realtime: the player thread under SCHED_FIFO (a sensor's clock)
+  /// realtime: the player thread under SCHED_FIFO when permitted (it stands in for a sensor's
+  /// clock, which machine load does not delay).
+  bool player_fifo = true;
   std::function<void(double)> progress;
+  /// realtime: gets one line about how the real-time threads run, once they do.
+  std::function<void(const std::string&)> log;
 };
 
 /// The runtime parameters a configuration asks for (publish.mode, flight.*, publish.path_rate_hz).

@@ -17,13 +17,12 @@ namespace frlio::output {
 
 RecordingSink::RecordingSink(const RecordingOptions& options)
     : options_(options), wall_origin_ns_(runtime::wall_now_ns()) {
-  // 5.5 min at 200 Hz allocated up front (address space; pages are touched as used); longer runs
-  // add chunks without copying what is recorded.
-  odometry_.reserve(1 << 16);
-  odometry_wall_ns_.reserve(1 << 16);
+  // Allocated and touched up front; longer runs add chunks without copying what is recorded.
+  odometry_.reserve(options.expected_outputs);
+  odometry_wall_ns_.reserve(options.expected_outputs);
 }
 
-void RecordingSink::on_odometry(const flight::FlightOutput& out) {
+void RecordingSink::on_odometry(const flight::FlightOutput& out, int64_t /*arrival_wall_ns*/) {
   odometry_.push_back(out);
   odometry_wall_ns_.push_back(runtime::wall_now_ns() - wall_origin_ns_);
 }

@@ -19,13 +19,16 @@ struct RecordingOptions {
   bool record_clouds = true;     ///< keep each scan's registered points for /cloud_registered
   std::size_t cloud_stride = 1;  ///< keep every n-th registered point
   bool wall_times = true;        ///< write the publish wall time (recv_t) of each output to the CSV
+  /// Odometry outputs the run is expected to give: their memory is allocated and touched before
+  /// the run (~0.9 kB each), so recording takes no page fault on the IMU thread; more still work.
+  std::size_t expected_outputs = 1 << 14;  // 82 s at 200 Hz
 };
 
 class RecordingSink : public runtime::OutputSink {
  public:
   explicit RecordingSink(const RecordingOptions& options);
 
-  void on_odometry(const flight::FlightOutput& out) override;
+  void on_odometry(const flight::FlightOutput& out, int64_t arrival_wall_ns) override;
   void on_path(const std::vector<runtime::PathPose>& poses) override;
   void on_scan(const pipeline::ScanOutput& scan) override;
 

@@ -84,6 +84,7 @@ BagSource::BagSource(const std::string& path, const std::string& lidar_topic,
     throw std::runtime_error(path + ": IMU topic '" + imu_topic + "' has type " + imu->type +
                              "; expected sensor_msgs/msg/Imu");
   }
+  imu_message_count_ = imu->message_count;
   reader_->set_topic_filter({lidar_topic, imu_topic});
   last_log_ns_ = reader_->start_time_ns();
 }

@@ -53,6 +53,8 @@ class BagSource {
   [[nodiscard]] double progress() const;
   /// Bag duration (last − first log time), ns.
   [[nodiscard]] int64_t duration_ns() const;
+  /// Messages on the IMU topic as the bag's index states them (0 when it does not say).
+  [[nodiscard]] uint64_t imu_message_count() const { return imu_message_count_; }
   /// Decode problems ("topic @ log time: message") and the reader's own issues, bounded.
   [[nodiscard]] std::vector<std::string> issues() const;
 
@@ -65,6 +67,7 @@ class BagSource {
   std::string lidar_type_name_;
   bool ros1_ = false;
   int64_t last_log_ns_ = 0;
+  uint64_t imu_message_count_ = 0;
   SourceStats stats_;
   std::vector<std::string> issues_;
 };

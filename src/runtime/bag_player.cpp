@@ -174,7 +174,7 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
     stats.max_lateness_ms = std::max(stats.max_lateness_ms, lateness_ms);
     if (lateness_ms > 0.05) ++late;
     if (msg.kind == pipeline::SourceMessage::Kind::kImu) {
-      runtime.push_imu(msg.imu);
+      runtime.push_imu(msg.imu, wall_now_ns());  // handed over now: the latency starts here
     } else {
       runtime.push_lidar(std::move(msg.lidar));
     }

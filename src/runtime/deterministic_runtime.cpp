@@ -45,7 +45,7 @@ void DeterministicRuntime::finish() {
 }
 
 void DeterministicRuntime::publish(const flight::FlightOutput& out) {
-  sink_.on_odometry(out);
+  sink_.on_odometry(out, 0);  // no wall-clock arrival: sensor time only
   ++outputs_;
   // The path is sampled by sensor time here (the threaded runtime samples by wall time).
   if (path_.offer(PathPose{out.t_ns, out.p_w_i, out.q_w_i})) {

@@ -6,10 +6,13 @@
 
 #include <chrono>
 #include <cstring>
+#include <future>
 
 namespace frlio::runtime {
 
 namespace {
+constexpr int64_t kLatePollFactor = 4;  // poll until 4 windows after a sample is due
+
 // Spin-wait hint: lets the sibling hyper-thread run and saves power while polling.
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -40,6 +43,10 @@ FlightRuntime::FlightRuntime(const pipeline::PipelineParams& pipeline_params,
   imu_to_publish_.reserve(1 << 16);
   imu_wait_.reserve(1 << 16);
   imu_processing_.reserve(1 << 16);
+  imu_propagate_.reserve(1 << 16);
+  imu_wait_polled_.reserve(1 << 16);
+  imu_wait_blocked_.reserve(1 << 14);
+  imu_sink_.reserve(1 << 16);
   publish_interval_.reserve(1 << 16);
 }
 
@@ -52,14 +59,33 @@ void FlightRuntime::start() {
   start_wall_ns_ = wall_now_ns();
   mapping_thread_ = std::thread([this] { mapping_loop(); });
   path_thread_ = std::thread([this] { path_loop(); });
-  imu_thread_ = std::thread([this] {
+  // Wait until the IMU thread has set its scheduling, so imu_thread_setup() is known on return.
+  std::promise<void> configured;
+  std::future<void> configured_done = configured.get_future();
+  imu_thread_ = std::thread([this, &configured] {
     configure_imu_thread();
+    configured.set_value();
     imu_loop();
   });
+  configured_done.wait();
 }
 
-void FlightRuntime::push_imu(const core::ImuSample& sample) {
-  imu_queue_.push(TimedImu{sample, wall_now_ns()});
+std::string FlightRuntime::imu_thread_setup() const {
+  std::string s = fifo_ ? "SCHED_FIFO priority " + std::to_string(fifo_priority_)
+                        : std::string("normal scheduling");
+  if (params_.imu_thread_cpu >= 0) {
+    s += pinned_ ? ", pinned to CPU " + std::to_string(params_.imu_thread_cpu) : ", not pinned";
+  }
+  s += params_.imu_spin_window_ns > 0
+           ? ", polls from " + std::to_string(params_.imu_spin_window_ns / 1000) +
+                 " µs before each expected sample"
+           : ", blocks between samples";
+  if (!notes_.empty()) s += " (" + notes_.substr(0, notes_.size() - 2) + ")";
+  return s;
+}
+
+void FlightRuntime::push_imu(const core::ImuSample& sample, int64_t arrival_wall_ns) {
+  imu_queue_.push(TimedImu{sample, arrival_wall_ns});
 }
 
 void FlightRuntime::push_lidar(core::LidarPacket packet) {
@@ -90,6 +116,7 @@ void FlightRuntime::configure_imu_thread() {
     sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 10;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     fifo_ = rc == 0;
+    fifo_priority_ = sp.sched_priority;
     if (!fifo_) notes_ += std::string("SCHED_FIFO not permitted (") + std::strerror(rc) + "); ";
   }
 }
@@ -119,6 +146,7 @@ void FlightRuntime::learn_arrival_schedule(int64_t arrival_wall_ns) {
 
 std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
   constexpr auto kIdleWait = std::chrono::milliseconds(50);
+  taken_by_polling_ = false;
   if (params_.imu_spin_window_ns <= 0 || arrival_period_ns_ <= 0) {
     return imu_queue_.pop_for(kIdleWait);
   }
@@ -131,11 +159,17 @@ std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
     if (auto item = imu_queue_.pop_for(std::chrono::microseconds((poll_from_ns - now_ns) / 1000)))
       return item;
   }
-  const int64_t poll_until_ns = due_ns + params_.imu_spin_window_ns;
+  // About to poll for the next sample: apply an anchor that came during the sleep now, so its
+  // re-integration (tens of µs) is not on the next sample's latency path.
+  if (params_.mode == OutputMode::kImuRate && apply_new_anchor()) ++anchors_while_waiting_;
+  // Late samples get a longer tail (the source's own wake-up is late too); it costs CPU only
+  // while a sample is overdue, and after it the thread blocks again.
+  const int64_t poll_until_ns = due_ns + kLatePollFactor * params_.imu_spin_window_ns;
   while (wall_now_ns() < poll_until_ns) {
     if (imu_queue_.maybe_has_items()) {
       if (auto item = imu_queue_.try_pop()) {
         ++polled_;
+        taken_by_polling_ = true;
         return item;
       }
     }
@@ -144,8 +178,19 @@ std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
   return imu_queue_.pop_for(kIdleWait);  // late or missing sample: block again
 }
 
+bool FlightRuntime::apply_new_anchor() {
+  const int64_t start_ns = wall_now_ns();
+  std::optional<AnchorMessage> anchor = anchors_.take_if_newer(anchor_version_);
+  if (!anchor) return false;
+  propagator_.set_anchor(anchor->state, anchor->covariance, anchor->normaliser);
+  const int64_t applied_ns = wall_now_ns();
+  anchor_handover_.record_ns(applied_ns - anchor->ready_wall_ns);
+  imu_anchor_.record_ns(applied_ns - start_ns);
+  return true;
+}
+
 void FlightRuntime::imu_loop() {
-  uint64_t anchor_version = 0;
+  const ThreadUsage usage_at_start = ThreadUsage::now();
   while (true) {
     std::optional<TimedImu> item = next_imu();
     if (!item) {
@@ -159,29 +204,33 @@ void FlightRuntime::imu_loop() {
     }
     const int64_t taken_wall_ns = wall_now_ns();
     imu_wait_.record_ns(taken_wall_ns - item->arrival_wall_ns);
-    if (auto anchor = anchors_.take_if_newer(anchor_version)) {
-      propagator_.set_anchor(anchor->state, anchor->covariance, anchor->normaliser);
-      anchor_handover_.record_ns(wall_now_ns() - anchor->ready_wall_ns);
-    }
+    // A polled sample waits only as long as the polling thread did not run (it does nothing but
+    // poll): its tail is the thread being stalled, by the VM or interrupts, not a wake-up.
+    (taken_by_polling_ ? imu_wait_polled_ : imu_wait_blocked_)
+        .record_ns(taken_wall_ns - item->arrival_wall_ns);
+    apply_new_anchor();  // the newest correction, if one came since the last check
     if (propagator_.has_anchor()) ++imu_after_anchor_;
+    const int64_t propagate_start_ns = wall_now_ns();
     std::optional<flight::FlightOutput> out = propagator_.on_imu(item->sample);
     if (out) {
-      sink_.on_odometry(*out);
+      const int64_t propagated_ns = wall_now_ns();
+      sink_.on_odometry(*out, item->arrival_wall_ns);
       const int64_t now = wall_now_ns();
       imu_to_publish_.record_ns(now - item->arrival_wall_ns);
       imu_processing_.record_ns(now - taken_wall_ns);
+      imu_propagate_.record_ns(propagated_ns - propagate_start_ns);
+      imu_sink_.record_ns(now - propagated_ns);
       if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);
       last_publish_wall_ns_ = now;
       ++outputs_;
+      std::lock_guard<std::mutex> lock(latest_mutex_);
+      latest_pose_ = PathPose{out->t_ns, out->p_w_i, out->q_w_i};
     }
     // After publishing: the hand-over to mapping may wake that thread (a futex call), which the
     // output need not wait for; the anchor it produces is µs-insensitive.
     mapping_queue_.push(MappingMessage{item->sample});
-    if (out) {
-      std::lock_guard<std::mutex> lock(latest_mutex_);
-      latest_pose_ = PathPose{out->t_ns, out->p_w_i, out->q_w_i};
-    }
   }
+  imu_thread_usage_ = ThreadUsage::now() - usage_at_start;
   imu_done_.store(true);
 }
 
@@ -211,7 +260,7 @@ void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
                                      pipeline_->estimator().accel_normaliser(), wall_now_ns()});
     } else {
       const flight::FlightOutput out = baseline_output(scan);
-      sink_.on_odometry(out);
+      sink_.on_odometry(out, 0);
       const int64_t now = wall_now_ns();
       if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);
       last_publish_wall_ns_ = now;
@@ -259,6 +308,13 @@ RunReport FlightRuntime::report() const {
   r.imu_to_publish = imu_to_publish_.summary();
   r.imu_wait = imu_wait_.summary();
   r.imu_processing = imu_processing_.summary();
+  r.imu_anchor = imu_anchor_.summary();
+  r.imu_wait_polled = imu_wait_polled_.summary();
+  r.imu_wait_blocked = imu_wait_blocked_.summary();
+  r.imu_propagate = imu_propagate_.summary();
+  r.imu_sink = imu_sink_.summary();
+  r.imu_thread_usage = imu_thread_usage_;
+  r.anchors_while_waiting = anchors_while_waiting_;
   r.publish_interval = publish_interval_.summary();
   r.anchor_handover = anchor_handover_.summary();
   r.scan_total = scan_total_.summary();

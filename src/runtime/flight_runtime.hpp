@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <variant>
 
@@ -40,9 +41,15 @@ class FlightRuntime {
   FlightRuntime(const FlightRuntime&) = delete;
   FlightRuntime& operator=(const FlightRuntime&) = delete;
 
+  /// Starts the threads; returns once the IMU thread has applied its scheduling (FIFO, CPU).
   void start();
-  /// Thread-safe; stamps the arrival wall time used for the latency histogram.
-  void push_imu(const core::ImuSample& sample);
+  /// After start(): how the IMU thread runs, for a log line, e.g. "SCHED_FIFO priority 11, polls
+  /// from 500 µs before each expected sample" or "normal scheduling, ... (SCHED_FIFO not
+  /// permitted (...))".
+  [[nodiscard]] std::string imu_thread_setup() const;
+  /// Thread-safe. `arrival_wall_ns` (wall_now_ns() clock) is when the source received the sample:
+  /// the start of the IMU arrival → publish latency, handed on to OutputSink::on_odometry.
+  void push_imu(const core::ImuSample& sample, int64_t arrival_wall_ns);
   /// Thread-safe.
   void push_lidar(core::LidarPacket packet);
   /// Drains every queue, finishes the pipeline (flushes the last scan) and joins the threads.
@@ -62,6 +69,8 @@ class FlightRuntime {
   /// queue is closed and drained, or after an idle timeout.
   std::optional<TimedImu> next_imu();
   void learn_arrival_schedule(int64_t arrival_wall_ns);
+  /// IMU thread: hands a newer anchor to the propagator; false when there is none.
+  bool apply_new_anchor();
   void mapping_loop();
   void path_loop();
   void on_scan(const pipeline::ScanOutput& scan);
@@ -85,18 +94,27 @@ class FlightRuntime {
   // Measurements (each written by one thread, read after join).
   LatencyHistogram imu_to_publish_, publish_interval_, anchor_handover_, scan_total_;
   LatencyHistogram imu_wait_, imu_processing_;  // arrival → taken, taken → published
+  // Stages: applying a new anchor (each time one is taken, on a sample's path or between samples),
+  // propagate + filter (ForwardPropagator::on_imu), sink (OutputSink::on_odometry).
+  LatencyHistogram imu_anchor_, imu_propagate_, imu_sink_;
+  LatencyHistogram imu_wait_polled_, imu_wait_blocked_;  // the wait, split by how it ended
+  bool taken_by_polling_ = false;                        // IMU thread: how next_imu() got it
+  ThreadUsage imu_thread_usage_;  // the IMU thread's page faults and context switches
   int64_t last_publish_wall_ns_ = 0;
   int64_t last_arrival_wall_ns_ = 0;  // IMU thread: arrival-period estimate for the poll window
   double arrival_period_ns_ = 0;
   int64_t scheduled_arrival_ns_ = 0;  // where the last sample should have arrived
   int late_in_a_row_ = 0;
-  uint64_t polled_ = 0;  // samples taken while polling (not woken from a blocking wait)
+  uint64_t polled_ = 0;          // samples taken while polling (not woken from a blocking wait)
+  uint64_t anchor_version_ = 0;  // IMU thread: the last anchor taken
+  uint64_t anchors_while_waiting_ = 0;  // anchors applied between samples, not on a sample's path
   uint64_t imu_after_anchor_ = 0;
   uint64_t outputs_ = 0;
   uint64_t paths_ = 0;
   int64_t start_wall_ns_ = 0;
   double wall_s_ = 0;
   bool pinned_ = false, fifo_ = false;
+  int fifo_priority_ = 0;
   std::string notes_;
   std::mutex baseline_mutex_;  // scan_rate mode: the mapping thread publishes odometry
 };

@@ -19,7 +19,7 @@ struct LatencySummary {
 /// 200 Hz run holds 120 000 samples (~1 MB).
 class LatencyHistogram {
  public:
-  /// Pre-allocates room for n samples (call before the real-time thread starts).
+  /// Pre-allocates and touches room for n samples (call before the real-time thread starts).
   void reserve(std::size_t n) { samples_ns_.reserve(n); }
   void record_ns(int64_t ns) { samples_ns_.push_back(ns); }
   [[nodiscard]] LatencySummary summary() const;

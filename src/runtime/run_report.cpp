@@ -8,6 +8,20 @@
 
 namespace frlio::runtime {
 
+ThreadUsage ThreadUsage::now() {
+  rusage u{};
+  getrusage(RUSAGE_THREAD, &u);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return ThreadUsage{u.ru_minflt, u.ru_majflt, u.ru_nvcsw, u.ru_nivcsw,
+                     seconds(u.ru_utime) + seconds(u.ru_stime)};
+}
+
+ThreadUsage ThreadUsage::operator-(const ThreadUsage& earlier) const {
+  return ThreadUsage{minor_faults - earlier.minor_faults, major_faults - earlier.major_faults,
+                     voluntary_switches - earlier.voluntary_switches,
+                     involuntary_switches - earlier.involuntary_switches, cpu_s - earlier.cpu_s};
+}
+
 long peak_rss_kb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -47,6 +61,10 @@ std::string to_markdown(const RunReport& r) {
   os << "| paths published | " << r.paths_published << " |\n";
   os << "| anchors taken / guarded / chains | " << r.propagator.anchors_taken << " / "
      << r.propagator.anchors_guarded << " / " << r.propagator.chains << " |\n";
+  if (r.threaded) {
+    os << "| anchors applied between samples (off the latency path) | " << r.anchors_while_waiting
+       << " |\n";
+  }
   os << "| scans processed | " << r.pipeline.scans_processed << " |\n";
   os << "| output resets (reset counter) | " << r.resets << " |\n";
   os << "| wall time (s) | " << r.wall_s << " |\n";
@@ -55,6 +73,12 @@ std::string to_markdown(const RunReport& r) {
     os << "| IMU thread: SCHED_FIFO / pinned / samples taken by polling | "
        << (r.imu_thread_fifo ? "yes" : "no") << " / " << (r.imu_thread_pinned ? "yes" : "no")
        << " / " << r.imu_polled << " |\n";
+    const ThreadUsage& u = r.imu_thread_usage;
+    os << "| IMU thread: page faults minor / major, context switches voluntary / involuntary | "
+       << u.minor_faults << " / " << u.major_faults << ", " << u.voluntary_switches << " / "
+       << u.involuntary_switches << " |\n";
+    os << "| IMU thread: CPU time (s, share of one core) | " << u.cpu_s << " ("
+       << (r.wall_s > 0 ? 100.0 * u.cpu_s / r.wall_s : 0.0) << " %) |\n";
   }
   if (!r.notes.empty()) os << "| notes | " << r.notes << " |\n";
   os << "\n| distribution (µs) | n | mean | σ | p50 | p99 | p99.9 | max |\n"
@@ -62,7 +86,13 @@ std::string to_markdown(const RunReport& r) {
   if (r.threaded) {
     os << latency_row("IMU arrival → publish", r.imu_to_publish);
     os << latency_row("  of which arrival → taken (wake-up)", r.imu_wait);
+    os << latency_row("    wake-up of samples taken by polling", r.imu_wait_polled);
+    os << latency_row("    wake-up of samples taken after blocking", r.imu_wait_blocked);
     os << latency_row("  of which taken → published (processing)", r.imu_processing);
+    os << latency_row("    stage: apply a new anchor (each one; on the path or between)",
+                      r.imu_anchor);
+    os << latency_row("    stage: propagate + filter", r.imu_propagate);
+    os << latency_row("    stage: sink (record / publish)", r.imu_sink);
     os << latency_row("wall inter-publish interval", r.publish_interval);
     os << latency_row("anchor hand-over", r.anchor_handover);
   }
@@ -86,11 +116,22 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"resets\": " << r.resets
      << ",\n  \"imu_thread_fifo\": " << (r.imu_thread_fifo ? "true" : "false")
      << ",\n  \"imu_thread_pinned\": " << (r.imu_thread_pinned ? "true" : "false")
-     << ",\n  \"imu_polled\": " << r.imu_polled << ",\n  \"wall_s\": " << r.wall_s
-     << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb
+     << ",\n  \"imu_polled\": " << r.imu_polled
+     << ",\n  \"anchors_while_waiting\": " << r.anchors_while_waiting
+     << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb
      << ",\n  \"imu_to_publish\": " << latency_json(r.imu_to_publish)
      << ",\n  \"imu_wait\": " << latency_json(r.imu_wait)
+     << ",\n  \"imu_wait_polled\": " << latency_json(r.imu_wait_polled)
+     << ",\n  \"imu_wait_blocked\": " << latency_json(r.imu_wait_blocked)
      << ",\n  \"imu_processing\": " << latency_json(r.imu_processing)
+     << ",\n  \"imu_anchor\": " << latency_json(r.imu_anchor)
+     << ",\n  \"imu_propagate\": " << latency_json(r.imu_propagate)
+     << ",\n  \"imu_sink\": " << latency_json(r.imu_sink)
+     << ",\n  \"imu_thread_minor_faults\": " << r.imu_thread_usage.minor_faults
+     << ",\n  \"imu_thread_major_faults\": " << r.imu_thread_usage.major_faults
+     << ",\n  \"imu_thread_voluntary_switches\": " << r.imu_thread_usage.voluntary_switches
+     << ",\n  \"imu_thread_involuntary_switches\": " << r.imu_thread_usage.involuntary_switches
+     << ",\n  \"imu_thread_cpu_s\": " << r.imu_thread_usage.cpu_s
      << ",\n  \"publish_interval\": " << latency_json(r.publish_interval)
      << ",\n  \"anchor_handover\": " << latency_json(r.anchor_handover)
      << ",\n  \"scan_total\": " << latency_json(r.scan_total) << "\n}\n";

@@ -10,6 +10,18 @@
 
 namespace frlio::runtime {
 
+/// A thread's (or the process's) page faults and context switches (getrusage), or a difference.
+struct ThreadUsage {
+  long minor_faults = 0;          ///< page faults served without I/O (first touch of fresh memory)
+  long major_faults = 0;          ///< page faults that read from disk
+  long voluntary_switches = 0;    ///< blocked (waits, sleeps)
+  long involuntary_switches = 0;  ///< preempted by another task
+  double cpu_s = 0;               ///< user + system CPU time
+  /// The calling thread's counters so far.
+  [[nodiscard]] static ThreadUsage now();
+  [[nodiscard]] ThreadUsage operator-(const ThreadUsage& earlier) const;
+};
+
 struct RunReport {
   bool threaded = false;
   uint64_t imu_samples = 0;             ///< delivered to the runtime
@@ -21,7 +33,13 @@ struct RunReport {
   uint64_t paths_published = 0;
   LatencySummary imu_to_publish;    ///< IMU arrival → sink returned (threaded runs)
   LatencySummary imu_wait;          ///< its first part: arrival → taken by the IMU thread
+  LatencySummary imu_wait_polled;   ///< imu_wait of samples taken by polling (tail: stalls)
+  LatencySummary imu_wait_blocked;  ///< imu_wait of samples taken after a blocking wait
   LatencySummary imu_processing;    ///< its second part: taken → sink returned
+  LatencySummary imu_anchor;        ///< take + apply a new anchor (each one taken)
+  LatencySummary imu_propagate;     ///< processing stage: propagate + filter (on_imu)
+  LatencySummary imu_sink;          ///< processing stage: OutputSink::on_odometry (record/publish)
+  ThreadUsage imu_thread_usage;     ///< of the IMU thread over the run (threaded runs)
   LatencySummary publish_interval;  ///< wall time between consecutive publishes
   LatencySummary anchor_handover;   ///< mapping thread publish → IMU thread take
   LatencySummary scan_total;        ///< per-scan processing (preprocess + estimator)
@@ -33,7 +51,9 @@ struct RunReport {
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
   uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_spin_window_ns > 0)
-  std::string notes;        ///< e.g. "SCHED_FIFO not permitted"
+  /// Anchors applied between samples (when polling starts), off any sample's latency path.
+  uint64_t anchors_while_waiting = 0;
+  std::string notes;  ///< e.g. "SCHED_FIFO not permitted"
 };
 
 /// Markdown table of the report.

@@ -24,9 +24,10 @@ struct RuntimeParams {
   int imu_thread_cpu = -1;                      ///< >= 0: pin the IMU thread to this CPU
   bool imu_thread_fifo = false;  ///< try SCHED_FIFO for the IMU thread (needs privileges)
   /// > 0: the IMU thread sleeps until this long before the next sample is due (from the measured
-  /// arrival period) and then polls the queue until this long after it, instead of blocking: a
-  /// blocked thread's wake-up costs tens of µs (futex + scheduler, more in a VM). CPU cost about
-  /// 2 · window / period of one core (8 % at 200 µs and 200 Hz). 0 = always block.
+  /// arrival period) and then polls the queue until the sample arrives, or until 4× this long
+  /// after it is due, instead of blocking: a blocked thread's wake-up costs tens of µs (futex +
+  /// scheduler; 50 µs median, ms at worst on a VM). CPU cost about window / period of one core
+  /// when samples are on time (10 % at 500 µs and 200 Hz), more while they are late. 0 = block.
   int64_t imu_spin_window_ns = 0;
   /// Deterministic runtime: an anchor becomes usable this long after max(scan end, the IMU time
   /// that completed the scan) — a modelled processing latency, so results are reproducible.

@@ -28,10 +28,13 @@ using test::OdomRecorder;
 struct Recorder : runtime::OutputSink {
   std::mutex mutex;
   std::vector<flight::FlightOutput> odometry;
+  std::vector<int64_t> arrival_age_ns;  ///< callback time − the sample's arrival stamp
   std::vector<core::NavState> scan_states;
-  void on_odometry(const flight::FlightOutput& out) override {
+  void on_odometry(const flight::FlightOutput& out, int64_t arrival_wall_ns) override {
+    const int64_t now_ns = runtime::wall_now_ns();
     std::lock_guard<std::mutex> lock(mutex);
     odometry.push_back(out);
+    arrival_age_ns.push_back(arrival_wall_ns == 0 ? -1 : now_ns - arrival_wall_ns);
   }
   void on_scan(const pipeline::ScanOutput& scan) override {
     if (!runtime::scan_has_state(scan)) return;
@@ -160,12 +163,15 @@ TEST(LiveNode, OdomAtImuRateMatchesDeterministicReplay) {
   const double dq_max = *std::max_element(dq.begin(), dq.end());
   std::printf(
       "live vs deterministic: %zu poses, position median %.2e m max %.2e m, rotation max "
-      "%.2e rad; receive->write p50 %.1f us p99 %.1f us\n",
-      dp.size(), dp_median, dp_max, dq_max, nr.receive_to_write.p50_us, nr.receive_to_write.p99_us);
+      "%.2e rad; receive->published p50 %.1f us p99 %.1f us\n",
+      dp.size(), dp_median, dp_max, dq_max, rr.imu_to_publish.p50_us, rr.imu_to_publish.p99_us);
   EXPECT_LT(dp_median, 0.005);
   EXPECT_LT(dp_max, 0.02);
   EXPECT_LT(dq_max, 0.5 * M_PI / 180.0);
-  EXPECT_GT(nr.receive_to_write.count, after_init / 2);
+  EXPECT_EQ(rr.imu_to_publish.count, rr.outputs);
+  // Each output reached the sink with its sample's DDS receive stamp: set, and in the past.
+  ASSERT_EQ(live.arrival_age_ns.size(), live.odometry.size());
+  for (int64_t age_ns : live.arrival_age_ns) ASSERT_GE(age_ns, 0);
 }
 
 TEST(LiveNode, MalformedSamplesAreRejectedAndCountedNeverUsed) {

@@ -1,11 +1,10 @@
-// Building blocks of the live node without DDS traffic: input limits and conversions, the arrival
-// log behind the receive → write latency, and the diagnostics levels a ROS user reads.
+// Building blocks of the live node without DDS traffic: input limits and conversions, and the
+// diagnostics levels a ROS user reads.
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "node/arrival_log.hpp"
 #include "node/live_node.hpp"
 #include "node/node_status.hpp"
 #include "node/sensor_inputs.hpp"
@@ -70,19 +69,6 @@ TEST(NodeInputs, LidarMessageNames) {
   EXPECT_EQ(parse_lidar_message("auto"), LidarMessage::kAuto);
   EXPECT_EQ(parse_lidar_message("pointcloud2"), LidarMessage::kPointCloud2);
   EXPECT_FALSE(parse_lidar_message("velodyne").has_value());
-}
-
-TEST(ArrivalLog, MatchesStampsInOrderAndSkipsSamplesWithoutOutput) {
-  ArrivalLog log(4);
-  log.record(10, 100);
-  log.record(20, 200);  // dropped by the runtime: never asked for
-  log.record(30, 300);
-  EXPECT_EQ(log.take(10), 100);
-  EXPECT_EQ(log.take(30), 300);
-  EXPECT_FALSE(log.take(30).has_value());               // taken once
-  for (int k = 0; k < 10; ++k) log.record(100 + k, k);  // bounded: oldest forgotten
-  EXPECT_FALSE(log.take(100).has_value());
-  EXPECT_EQ(log.take(109), 9);
 }
 
 NodeStatus running_status() {

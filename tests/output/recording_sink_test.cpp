@@ -49,7 +49,7 @@ TEST(RecordingSink, WritesFilesAndABagThatReadsBack) {
   std::vector<runtime::PathPose> path;
   for (int k = 0; k < 100; ++k) {
     const flight::FlightOutput o = output_at(k);
-    sink.on_odometry(o);
+    sink.on_odometry(o, 0);
     if (k % 20 == 0) {
       path.push_back(runtime::PathPose{o.t_ns, o.p_w_i, o.q_w_i});
       sink.on_path(path);

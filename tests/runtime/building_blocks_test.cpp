@@ -1,5 +1,6 @@
 // BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange, ChunkedVector, the IMU thread's
 // polling wait.
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "runtime/flight_runtime.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/path_builder.hpp"
+#include "runtime/run_report.hpp"
 
 namespace frlio::runtime {
 namespace {
@@ -77,11 +79,36 @@ TEST(ChunkedVector, AppendsWithoutMovingWhatIsStored) {
   EXPECT_TRUE(v.empty());
 }
 
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitizerShadowMemory = true;  // shadow pages fault on the first real accesses
+#else
+constexpr bool kSanitizerShadowMemory = false;
+#endif
+
+TEST(ChunkedVector, ReservedStorageIsTouchedSoAppendingTakesNoPageFault) {
+  if (kSanitizerShadowMemory) GTEST_SKIP() << "sanitizer shadow memory is faulted lazily";
+  // 4 MB of 1 kB elements: appended without the reserve, that is ~1000 first touches (page faults
+  // of 14-40 µs each on a VM) on the appending thread.
+  using Element = std::array<double, 128>;
+  constexpr std::size_t kElements = 4096;
+  ChunkedVector<Element> v;
+  v.reserve(kElements);
+  Element e{};
+  const ThreadUsage before = ThreadUsage::now();
+  for (std::size_t k = 0; k < kElements; ++k) {
+    e[0] = static_cast<double>(k);
+    v.push_back(e);
+  }
+  const ThreadUsage faults = ThreadUsage::now() - before;
+  EXPECT_LT(faults.minor_faults + faults.major_faults, 20);  // ~1000 without the touch
+  EXPECT_EQ(v[kElements - 1][0], static_cast<double>(kElements - 1));
+}
+
 TEST(FlightRuntime, PollingWaitTakesSamplesArrivingAtASteadyRate) {
   // No LiDAR (no anchor, no odometry): only the IMU thread's wait is exercised. Samples every
   // 2 ms, poll window ± 0.5 ms: after the period is learnt, samples are taken by polling.
   struct NullSink : OutputSink {
-    void on_odometry(const flight::FlightOutput&) override {}
+    void on_odometry(const flight::FlightOutput&, int64_t) override {}
   } sink;
   RuntimeParams params;
   params.imu_spin_window_ns = 500'000;
@@ -95,7 +122,7 @@ TEST(FlightRuntime, PollingWaitTakesSamplesArrivingAtASteadyRate) {
     core::ImuSample s;
     s.t_ns = (k + 1) * 2'000'000LL;
     s.acc_raw = Eigen::Vector3d(0, 0, 9.81);
-    rt.push_imu(s);
+    rt.push_imu(s, wall_now_ns());
   }
   rt.stop();
   const RunReport r = rt.report();

@@ -2,6 +2,8 @@
 // same input; IMU-rate mode outputs every IMU sample after the first anchor; baseline mode one
 // output per scan with zero twist.
 #include <mutex>
+#include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -16,12 +18,14 @@ namespace {
 struct Recorder : OutputSink {
   std::mutex mutex;
   std::vector<flight::FlightOutput> odometry;
+  std::vector<int64_t> arrival_wall_ns;  ///< as handed to on_odometry, one per output
   std::vector<core::NavState> scan_states;
   std::vector<core::ScanStatus> scan_status;
   std::size_t paths = 0;
-  void on_odometry(const flight::FlightOutput& out) override {
+  void on_odometry(const flight::FlightOutput& out, int64_t arrival) override {
     std::lock_guard<std::mutex> lock(mutex);
     odometry.push_back(out);
+    arrival_wall_ns.push_back(arrival);
   }
   void on_path(const std::vector<PathPose>&) override {
     std::lock_guard<std::mutex> lock(mutex);
@@ -53,15 +57,23 @@ pipeline::PipelineParams pipeline_params() {
   return p;
 }
 
-// Feeds the flight in receive order (merging the IMU and LiDAR streams by receive time).
+// Feeds the flight in receive order (merging the IMU and LiDAR streams by receive time). The
+// threaded runtime gets each IMU sample's arrival stamp; `arrivals` (optional) keeps them by t_ns.
 template <typename Runtime>
-void feed(const sim::SimulatedFlight& f, Runtime& rt) {
+void feed(const sim::SimulatedFlight& f, Runtime& rt,
+          std::unordered_map<int64_t, int64_t>* arrivals = nullptr) {
   std::size_t i = 0, l = 0;
   while (i < f.imu.size() || l < f.lidar.size()) {
     const bool take_imu =
         l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
     if (take_imu) {
-      rt.push_imu(f.imu[i++]);
+      if constexpr (std::is_same_v<Runtime, FlightRuntime>) {
+        const int64_t arrival_ns = wall_now_ns();
+        if (arrivals != nullptr) (*arrivals)[f.imu[i].t_ns] = arrival_ns;
+        rt.push_imu(f.imu[i++], arrival_ns);
+      } else {
+        rt.push_imu(f.imu[i++]);
+      }
     } else {
       rt.push_lidar(f.lidar[l++]);
     }
@@ -79,7 +91,8 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   }
   FlightRuntime thr(pipeline_params(), params, thr_rec);
   thr.start();
-  feed(f, thr);
+  std::unordered_map<int64_t, int64_t> arrivals;
+  feed(f, thr, &arrivals);
   thr.stop();
   ASSERT_GT(det_rec.scan_states.size(), 50u);
   ASSERT_EQ(det_rec.scan_states.size(), thr_rec.scan_states.size());
@@ -97,6 +110,16 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   // sample from then on is output.
   EXPECT_GT(r.outputs, 0u);
   EXPECT_EQ(r.outputs, r.imu_after_first_anchor);
+  // Every output carries the arrival stamp its sample was pushed with (the latency's start); the
+  // deterministic runtime has none.
+  ASSERT_EQ(thr_rec.arrival_wall_ns.size(), thr_rec.odometry.size());
+  for (std::size_t k = 0; k < thr_rec.odometry.size(); ++k) {
+    const auto it = arrivals.find(thr_rec.odometry[k].t_ns);
+    ASSERT_NE(it, arrivals.end()) << "output " << k;
+    ASSERT_EQ(thr_rec.arrival_wall_ns[k], it->second) << "output " << k;
+  }
+  for (int64_t a : det_rec.arrival_wall_ns) ASSERT_EQ(a, 0);
+  EXPECT_EQ(r.imu_to_publish.count, r.outputs);
 }
 
 TEST(Runtime, ImuRateOutputsEverySampleAfterInitWithMonotonicStamps) {
