@@ -71,6 +71,8 @@ flight:
   alpha: 0.05                      # the paper's EMA (f_c = 1.6 Hz at 200 Hz) on what the IMU does not explain
   velocity_filter: predictive      # predictive: EMA on the IMU-unexplained part (no lag) | paper
   pose_filter: predictive          # predictive: SLERP/EMA after a gyro-driven prediction | paper
+  position_filter: raw             # raw (as the paper): corrections arrive as 10 Hz steps of a
+                                   # few mm | predictive: smoothed, +0.2 cm RPE(1 s) (docs/flight.md)
   snap_after_gap_s: 0.5            # the first correction after a longer gap is published at once
   imu_only_horizon_s: 1.0          # IMU-only output older than this is flagged invalid
 

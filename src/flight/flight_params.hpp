@@ -23,6 +23,13 @@ enum class PoseFilterMode {
                 ///< consistent)
 };
 
+/// Whether the predictive pose filter also smooths the position (the paper's filter does not).
+enum class PositionFilterMode {
+  kRaw,         ///< position as propagated: each correction (a few mm) arrives as a 10 Hz step
+  kPredictive,  ///< predicted with the filtered velocity, then pulled toward the raw by α: the
+                ///< steps are smoothed over ~(1−α)/α samples (measured: +0.2 cm RPE(1 s))
+};
+
 /// How the body-velocity EMA sees motion.
 enum class VelocityFilterMode {
   kPaper,  ///< y ← αx + (1−α)y on v_i (the paper: lags by (1−α)/α samples, ≈ 95 ms at 0.05)
@@ -38,6 +45,7 @@ struct FlightParams {
   /// EMA weight of the newest sample for body velocities (1 = pass-through); the paper's 0.05.
   double alpha = 0.05;
   PoseFilterMode pose_filter = PoseFilterMode::kPredictive;
+  PositionFilterMode position_filter = PositionFilterMode::kRaw;
   VelocityFilterMode velocity_filter = VelocityFilterMode::kPredictive;
   /// A correction more than this (state time) after the previous one — a LiDAR dropout, not a
   /// busy mapping thread, whose corrections still come 0.1 s apart — is passed through unfiltered
@@ -76,6 +84,9 @@ struct FlightParams {
     check(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "alpha", "must be in (0, 1]");
     check(pose_filter == PoseFilterMode::kPaper || pose_filter == PoseFilterMode::kPredictive,
           "pose_filter", "unknown mode");
+    check(position_filter == PositionFilterMode::kRaw ||
+              position_filter == PositionFilterMode::kPredictive,
+          "position_filter", "unknown mode");
     check(velocity_filter == VelocityFilterMode::kPaper ||
               velocity_filter == VelocityFilterMode::kPredictive,
           "velocity_filter", "unknown mode");

@@ -41,7 +41,7 @@ bool finite_state(const core::NavState& x) {
 ForwardPropagator::ForwardPropagator(const FlightParams& params, const core::ImuNoiseParams& noise)
     : params_(params),
       noise_(noise),
-      filter_(params.alpha, params.pose_filter, params.velocity_filter) {
+      filter_(params.alpha, params.pose_filter, params.velocity_filter, params.position_filter) {
   params_.validate();
 }
 

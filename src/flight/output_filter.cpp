@@ -46,7 +46,9 @@ void OutputFilter::apply(FlightOutput& out, double dt_s) {
       const Eigen::Quaterniond q_pred = (q_ * exp_quaternion(omega_mid * dt_s)).normalized();
       const Eigen::Vector3d p_pred = p_ + v_w * dt_s;
       q_ = q_pred.slerp(alpha_, out.q_w_i_raw).normalized();
-      p_ = p_pred + alpha_ * (out.p_w_i_raw - p_pred);
+      p_ = position_mode_ == PositionFilterMode::kPredictive
+               ? Eigen::Vector3d(p_pred + alpha_ * (out.p_w_i_raw - p_pred))
+               : out.p_w_i_raw;
     }
   }
   omega_i_raw_prev_ = out.omega_i_raw;

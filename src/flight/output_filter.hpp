@@ -11,9 +11,11 @@ namespace frlio::flight {
 
 class OutputFilter {
  public:
+  /// position_mode applies to PoseFilterMode::kPredictive only (kPaper keeps the raw position).
   OutputFilter(double alpha, PoseFilterMode mode,
-               VelocityFilterMode velocity_mode = VelocityFilterMode::kPaper)
-      : alpha_(alpha), mode_(mode), velocity_mode_(velocity_mode) {}
+               VelocityFilterMode velocity_mode = VelocityFilterMode::kPaper,
+               PositionFilterMode position_mode = PositionFilterMode::kPredictive)
+      : alpha_(alpha), mode_(mode), velocity_mode_(velocity_mode), position_mode_(position_mode) {}
 
   /// Reads the *_raw fields of `out` (a_i_raw and omega_i_raw drive the predictive velocity
   /// filter) and writes the filtered p_w_i, q_w_i, v_i, omega_i.
@@ -25,6 +27,7 @@ class OutputFilter {
   double alpha_;
   PoseFilterMode mode_;
   VelocityFilterMode velocity_mode_;
+  PositionFilterMode position_mode_;
   bool initialised_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();

@@ -234,6 +234,7 @@ TEST(ForwardPropagator, LargeAnchorJumpBumpsResetCounter) {
 // samples after that correction, and the reset counter then.
 std::pair<double, uint32_t> offset_after_dropout(bool snap, double gap_s, int samples_after) {
   FlightParams p;  // the defaults: α = 0.05, predictive filters
+  p.position_filter = PositionFilterMode::kPredictive;  // the smoothing the snap bypasses
   if (!snap) p.snap_after_gap_s = 0.0;
   ForwardPropagator prop(p, {});
   const Eigen::Vector3d f_hover(0, 0, kG);

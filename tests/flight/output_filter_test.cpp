@@ -147,5 +147,29 @@ TEST(OutputFilter, PredictiveModeHasNoLagInSteadyMotion) {
   EXPECT_NEAR(final_lag_paper, 19 * yaw_rate * dt, 2e-3);
 }
 
+TEST(OutputFilter, RawPositionPassesCorrectionStepsWhileOrientationIsFiltered) {
+  // A 5 mm position step and a 0.01 rad attitude step that the rates do not explain: with
+  // position_filter raw the position takes the step at once, the predictive one converges
+  // geometrically; the orientation is SLERPed by α in both.
+  OutputFilter raw(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPredictive,
+                   PositionFilterMode::kRaw);
+  OutputFilter smoothed(0.05, PoseFilterMode::kPredictive, VelocityFilterMode::kPredictive,
+                        PositionFilterMode::kPredictive);
+  FlightOutput out;
+  FlightOutput out_smoothed = out;
+  raw.apply(out, 0.005);
+  smoothed.apply(out_smoothed, 0.005);
+  out.p_w_i_raw = Eigen::Vector3d(0.005, 0, 0);
+  out.q_w_i_raw = Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()));
+  out_smoothed.p_w_i_raw = out.p_w_i_raw;
+  out_smoothed.q_w_i_raw = out.q_w_i_raw;
+  raw.apply(out, 0.005);
+  smoothed.apply(out_smoothed, 0.005);
+  EXPECT_NEAR((out.p_w_i - out.p_w_i_raw).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((out_smoothed.p_w_i - out_smoothed.p_w_i_raw).norm(), 0.95 * 0.005, 1e-12);
+  EXPECT_NEAR(out.q_w_i.angularDistance(out.q_w_i_raw), 0.95 * 0.01, 1e-9);
+  EXPECT_NEAR(out_smoothed.q_w_i.angularDistance(out_smoothed.q_w_i_raw), 0.95 * 0.01, 1e-9);
+}
+
 }  // namespace
 }  // namespace frlio::flight

@@ -45,6 +45,9 @@ constexpr std::pair<const char*, PropagationMode> kPropagationModes[] = {
     {"single_step", PropagationMode::kSingleStep}, {"integrated", PropagationMode::kIntegrated}};
 constexpr std::pair<const char*, flight::PoseFilterMode> kPoseFilterModes[] = {
     {"paper", flight::PoseFilterMode::kPaper}, {"predictive", flight::PoseFilterMode::kPredictive}};
+constexpr std::pair<const char*, flight::PositionFilterMode> kPositionFilterModes[] = {
+    {"raw", flight::PositionFilterMode::kRaw},
+    {"predictive", flight::PositionFilterMode::kPredictive}};
 constexpr std::pair<const char*, flight::VelocityFilterMode> kVelocityFilterModes[] = {
     {"paper", flight::VelocityFilterMode::kPaper},
     {"predictive", flight::VelocityFilterMode::kPredictive}};
@@ -349,6 +352,8 @@ void read_flight(SectionReader r, FrlioConfig& c, bool vel_filter_alpha_given) {
   r.get("alpha", f.alpha);
   r.get_enum("pose_filter", f.pose_filter, EnumNames<flight::PoseFilterMode>(kPoseFilterModes),
              false);
+  r.get_enum("position_filter", f.position_filter,
+             EnumNames<flight::PositionFilterMode>(kPositionFilterModes), false);
   r.get_enum("velocity_filter", f.velocity_filter,
              EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), false);
   r.get("snap_after_gap_s", f.snap_after_gap_s);
@@ -621,6 +626,8 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("alpha", number(f.alpha));
   w.kv("pose_filter",
        enum_name(EnumNames<flight::PoseFilterMode>(kPoseFilterModes), f.pose_filter));
+  w.kv("position_filter",
+       enum_name(EnumNames<flight::PositionFilterMode>(kPositionFilterModes), f.position_filter));
   w.kv("velocity_filter",
        enum_name(EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), f.velocity_filter));
   w.kv("snap_after_gap_s", number(f.snap_after_gap_s));
