@@ -153,7 +153,9 @@ TEST(PathBuilder, ThrottlesToRateAndBoundsLength) {
   PathBuilder path(10.0, 5);
   int appended = 0;
   for (int k = 0; k < 200; ++k) {  // 1 s at 200 Hz
-    if (path.offer(PathPose{k * 5'000'000LL, Eigen::Vector3d(k, 0, 0), {}})) ++appended;
+    if (path.offer(
+            PathPose{k * 5'000'000LL, Eigen::Vector3d(k, 0, 0), Eigen::Quaterniond::Identity()}))
+      ++appended;
   }
   EXPECT_EQ(appended, 10);
   EXPECT_EQ(path.poses().size(), 5u);
