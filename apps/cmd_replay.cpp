@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "imu_thread_flags.hpp"
 #include "io/config/config_yaml.hpp"
 #include "io/config/default_config.hpp"
 #include "output/flight_replay.hpp"
@@ -32,9 +33,7 @@ struct ReplayArgs {
   std::string propagation;  // single_step | integrated (overrides flight.propagation)
   double alpha = -1;        // overrides flight.alpha
   bool no_cloud = false;
-  bool imu_fifo = true;
-  int imu_cpu = -1;
-  double imu_spin_us = 500;
+  runtime::ImuThreadParams imu_thread = output::FlightReplayOptions{}.imu_thread;
   double player_spin_us = 200;
   bool player_fifo = true;
 };
@@ -74,9 +73,7 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   opt.realtime = args.realtime;
   opt.rate = args.rate;
   opt.record_clouds = !args.no_cloud;
-  opt.imu_thread_fifo = args.imu_fifo;
-  opt.imu_thread_cpu = args.imu_cpu;
-  opt.imu_spin_window_ns = static_cast<int64_t>(args.imu_spin_us * 1e3);
+  opt.imu_thread = args.imu_thread;
   opt.player_spin_tail_ns = static_cast<int64_t>(args.player_spin_us * 1e3);
   opt.player_fifo = args.player_fifo;
   auto bar = std::make_shared<ProgressBar>();
@@ -190,16 +187,7 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
   cmd->add_option("--alpha", args->alpha, "EMA/SLERP factor (overrides flight.alpha)")
       ->check(CLI::Range(1e-6, 1.0));
   cmd->add_flag("--no-cloud", args->no_cloud, "Do not record /cloud_registered in the output bag");
-  cmd->add_flag("--imu-fifo,!--no-imu-fifo", args->imu_fifo,
-                "With --realtime: run the IMU thread under SCHED_FIFO (default; needs root or "
-                "CAP_SYS_NICE, a refusal is logged and the thread runs normally)");
-  cmd->add_option("--imu-cpu", args->imu_cpu, "With --realtime: pin the IMU thread to this CPU");
-  cmd->add_option("--imu-spin-us", args->imu_spin_us,
-                  "With --realtime: the IMU thread polls for samples from this long before each "
-                  "expected arrival until it comes (at most 4x this long after) instead of "
-                  "blocking (0 = block; costs about window/period of a core: 10 % at 500)")
-      ->check(CLI::Range(0.0, 2000.0))
-      ->capture_default_str();
+  add_imu_thread_flags(cmd, args->imu_thread, "With --realtime: ");
   cmd->add_option("--player-spin-us", args->player_spin_us,
                   "With --realtime: the bag player polls this long before each message is due "
                   "(sensor-clock precision; 0 = sleep only)")

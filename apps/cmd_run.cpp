@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "dds/participant.hpp"
+#include "imu_thread_flags.hpp"
 #include "io/config/config_yaml.hpp"
 #include "io/config/default_config.hpp"
 #include "node/live_node.hpp"
@@ -31,9 +32,7 @@ struct RunArgs {
   std::string lidar_msg = "auto";
   bool best_effort = false;
   bool quiet = false;
-  bool imu_fifo = true;
-  int imu_cpu = -1;
-  double imu_spin_us = 0;
+  runtime::ImuThreadParams imu_thread = node::LiveNodeOptions{}.imu_thread;
 };
 
 std::string counters_json(const node::InputCounters& c) {
@@ -97,9 +96,7 @@ int run(const RunArgs& a) {
   if (a.best_effort) opt.input_qos = dds::sensor_data_qos();
   opt.sink.px4 = a.px4;
   opt.sink.px4_options.world_is_north_aligned = a.px4_north_aligned;
-  opt.imu_thread_fifo = a.imu_fifo;
-  opt.imu_thread_cpu = a.imu_cpu;
-  opt.imu_spin_window_ns = static_cast<int64_t>(a.imu_spin_us * 1e3);
+  opt.imu_thread = a.imu_thread;
 
   dds::ParticipantOptions p;
   p.domain_id = a.domain;
@@ -195,16 +192,7 @@ void add_run_command(CLI::App& app, CommandStatus& status) {
   cmd->add_flag("--best-effort", args->best_effort,
                 "subscribe the sensors best effort (matches reliable and best-effort drivers)");
   cmd->add_flag("--quiet,-q", args->quiet, "no status line every second");
-  cmd->add_flag("--imu-fifo,!--no-imu-fifo", args->imu_fifo,
-                "SCHED_FIFO for the IMU thread (default; needs root or CAP_SYS_NICE, a refusal is "
-                "logged and the thread runs normally)");
-  cmd->add_option("--imu-cpu", args->imu_cpu, "pin the IMU thread to this CPU");
-  cmd->add_option("--imu-spin-us", args->imu_spin_us,
-                  "the IMU thread polls from this long before each expected sample until it comes "
-                  "(at most 4x this long after) instead of blocking (0 = block; costs about "
-                  "window/period of a core)")
-      ->check(CLI::Range(0.0, 2000.0))
-      ->capture_default_str();
+  add_imu_thread_flags(cmd, args->imu_thread, "");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

@@ -103,9 +103,9 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[k], "--seed") && k + 1 < argc) {
       seed = std::strtoull(argv[++k], nullptr, 10);
     } else if (!std::strcmp(argv[k], "--imu-spin-us") && k + 1 < argc) {
-      node_options.imu_spin_window_ns = static_cast<int64_t>(std::atof(argv[++k]) * 1e3);
+      node_options.imu_thread.spin_window_ns = static_cast<int64_t>(std::atof(argv[++k]) * 1e3);
     } else if (!std::strcmp(argv[k], "--no-imu-fifo")) {
-      node_options.imu_thread_fifo = false;
+      node_options.imu_thread.fifo = false;
     } else {
       std::fprintf(stderr,
                    "usage: node_latency [--duration S] [--seed N] [--imu-spin-us W] "

@@ -93,9 +93,7 @@ LiveNode::LiveNode(dds::Participant& participant, const io::FrlioConfig& config,
   sink_ = std::make_unique<DdsOutputSink>(participant, sink_options, options.observer);
 
   runtime::RuntimeParams params = output::runtime_params(config);
-  params.imu_thread_fifo = options.imu_thread_fifo;
-  params.imu_thread_cpu = options.imu_thread_cpu;
-  params.imu_spin_window_ns = options.imu_spin_window_ns;
+  params.imu_thread = options.imu_thread;
   runtime_ =
       std::make_unique<runtime::FlightRuntime>(pipeline::pipeline_params(config), params, *sink_);
 

@@ -47,12 +47,8 @@ struct LiveNodeOptions {
   std::string diagnostics_topic = "/diagnostics";
   double diagnostics_period_s = 1.0;
   /// SCHED_FIFO for the runtime's IMU thread when permitted (a refusal: normal scheduling, said
-  /// by imu_thread_setup() and the run report).
-  bool imu_thread_fifo = true;
-  int imu_thread_cpu = -1;
-  /// > 0: the IMU thread polls ± this around each expected sample instead of blocking
-  /// (RuntimeParams::imu_spin_window_ns).
-  int64_t imu_spin_window_ns = 0;
+  /// by imu_thread_setup() and the run report); blocking between samples (DDS arrivals jitter).
+  runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = -1, .spin_window_ns = 0};
   /// Also receives every runtime output after the DDS write (tests, recording). Not owned.
   runtime::OutputSink* observer = nullptr;
 };

@@ -31,9 +31,7 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   const io::FrlioConfig& cfg = options.config;
   const pipeline::PipelineParams pipeline_params = pipeline::pipeline_params(cfg);
   runtime::RuntimeParams params = runtime_params(cfg);
-  params.imu_thread_fifo = options.imu_thread_fifo;
-  params.imu_thread_cpu = options.imu_thread_cpu;
-  params.imu_spin_window_ns = options.imu_spin_window_ns;
+  params.imu_thread = options.imu_thread;
   pipeline::BagSource source(options.bag_path, cfg.common.lid_topic, cfg.common.imu_topic,
                              pipeline::point_time_policy(cfg.preprocess));
   RecordingOptions rec_options;

@@ -18,14 +18,10 @@ struct FlightReplayOptions {
   bool realtime = false;  ///< play at recorded timing into the threaded runtime
   double rate = 1.0;      ///< realtime speed factor
   bool record_clouds = true;
-  /// realtime: SCHED_FIFO for the IMU thread when permitted (root or CAP_SYS_NICE; a refusal is
-  /// logged and the thread runs normally).
-  bool imu_thread_fifo = true;
-  int imu_thread_cpu = -1;  ///< realtime: pin the IMU thread to this CPU
-  /// realtime: the IMU thread polls ± this around each expected arrival instead of blocking: a
+  /// realtime: SCHED_FIFO when permitted, and polling ±500 µs around each expected arrival: a
   /// wake-up from a sleep is 50 µs median and up to ms late on a VM; ±500 µs took 98 % of the
   /// samples by polling here, for ~10 % of one core.
-  int64_t imu_spin_window_ns = 500'000;
+  runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = -1, .spin_window_ns = 500'000};
   int64_t player_spin_tail_ns = 200'000;  ///< realtime: the player polls this long before a due
                                           ///< message instead of sleeping
   /// realtime: the player thread under SCHED_FIFO when permitted (it stands in for a sensor's

@@ -73,11 +73,11 @@ void FlightRuntime::start() {
 std::string FlightRuntime::imu_thread_setup() const {
   std::string s = fifo_ ? "SCHED_FIFO priority " + std::to_string(fifo_priority_)
                         : std::string("normal scheduling");
-  if (params_.imu_thread_cpu >= 0) {
-    s += pinned_ ? ", pinned to CPU " + std::to_string(params_.imu_thread_cpu) : ", not pinned";
+  if (params_.imu_thread.cpu >= 0) {
+    s += pinned_ ? ", pinned to CPU " + std::to_string(params_.imu_thread.cpu) : ", not pinned";
   }
-  s += params_.imu_spin_window_ns > 0
-           ? ", polls from " + std::to_string(params_.imu_spin_window_ns / 1000) +
+  s += params_.imu_thread.spin_window_ns > 0
+           ? ", polls from " + std::to_string(params_.imu_thread.spin_window_ns / 1000) +
                  " µs before each expected sample"
            : ", blocks between samples";
   if (!notes_.empty()) s += " (" + notes_.substr(0, notes_.size() - 2) + ")";
@@ -104,14 +104,14 @@ void FlightRuntime::stop() {
 }
 
 void FlightRuntime::configure_imu_thread() {
-  if (params_.imu_thread_cpu >= 0) {
+  if (params_.imu_thread.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
-    CPU_SET(params_.imu_thread_cpu, &set);
+    CPU_SET(params_.imu_thread.cpu, &set);
     pinned_ = pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
     if (!pinned_) notes_ += "CPU pinning refused; ";
   }
-  if (params_.imu_thread_fifo) {
+  if (params_.imu_thread.fifo) {
     sched_param sp{};
     sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 10;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
@@ -135,7 +135,8 @@ void FlightRuntime::learn_arrival_schedule(int64_t arrival_wall_ns) {
   }
   last_arrival_wall_ns_ = arrival_wall_ns;
   const int64_t predicted_ns = scheduled_arrival_ns_ + static_cast<int64_t>(arrival_period_ns_);
-  if (scheduled_arrival_ns_ == 0 || arrival_wall_ns <= predicted_ns + params_.imu_spin_window_ns ||
+  if (scheduled_arrival_ns_ == 0 ||
+      arrival_wall_ns <= predicted_ns + params_.imu_thread.spin_window_ns ||
       ++late_in_a_row_ >= 3) {
     scheduled_arrival_ns_ = arrival_wall_ns;
     late_in_a_row_ = 0;
@@ -147,12 +148,12 @@ void FlightRuntime::learn_arrival_schedule(int64_t arrival_wall_ns) {
 std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
   constexpr auto kIdleWait = std::chrono::milliseconds(50);
   taken_by_polling_ = false;
-  if (params_.imu_spin_window_ns <= 0 || arrival_period_ns_ <= 0) {
+  if (params_.imu_thread.spin_window_ns <= 0 || arrival_period_ns_ <= 0) {
     return imu_queue_.pop_for(kIdleWait);
   }
   if (auto item = imu_queue_.try_pop()) return item;
   const int64_t due_ns = scheduled_arrival_ns_ + static_cast<int64_t>(arrival_period_ns_);
-  const int64_t poll_from_ns = due_ns - params_.imu_spin_window_ns;
+  const int64_t poll_from_ns = due_ns - params_.imu_thread.spin_window_ns;
   const int64_t now_ns = wall_now_ns();
   if (now_ns < poll_from_ns) {
     // Early samples still wake us (the blocking path); otherwise we wake shortly before `due`.
@@ -164,7 +165,7 @@ std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
   if (params_.mode == OutputMode::kImuRate && apply_new_anchor()) ++anchors_while_waiting_;
   // Late samples get a longer tail (the source's own wake-up is late too); it costs CPU only
   // while a sample is overdue, and after it the thread blocks again.
-  const int64_t poll_until_ns = due_ns + kLatePollFactor * params_.imu_spin_window_ns;
+  const int64_t poll_until_ns = due_ns + kLatePollFactor * params_.imu_thread.spin_window_ns;
   while (wall_now_ns() < poll_until_ns) {
     if (imu_queue_.maybe_has_items()) {
       if (auto item = imu_queue_.try_pop()) {

@@ -50,7 +50,7 @@ struct RunReport {
   long peak_rss_kb = 0;
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
-  uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_spin_window_ns > 0)
+  uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_thread.spin_window_ns > 0)
   /// Anchors applied between samples (when polling starts), off any sample's latency path.
   uint64_t anchors_while_waiting = 0;
   std::string notes;  ///< e.g. "SCHED_FIFO not permitted"

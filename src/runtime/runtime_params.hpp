@@ -14,6 +14,19 @@ enum class OutputMode {
   kScanRate,  ///< FAST-LIO baseline: one output per scan at scan end, zero twist
 };
 
+/// How the threaded runtime runs its IMU thread (one struct, so every entry point — replay, the
+/// live node, the CLI — sets the same three things the same way).
+struct ImuThreadParams {
+  bool fifo = false;  ///< try SCHED_FIFO (needs root or CAP_SYS_NICE; a refusal is reported)
+  int cpu = -1;       ///< >= 0: pin to this CPU
+  /// > 0: the IMU thread sleeps until this long before the next sample is due (from the measured
+  /// arrival period) and then polls the queue until the sample arrives, or until 4× this long
+  /// after it is due, instead of blocking: a blocked thread's wake-up costs tens of µs (futex +
+  /// scheduler; 50 µs median, ms at worst on a VM). CPU cost about window / period of one core
+  /// when samples are on time (10 % at 500 µs and 200 Hz), more while they are late. 0 = block.
+  int64_t spin_window_ns = 0;
+};
+
 struct RuntimeParams {
   OutputMode mode = OutputMode::kImuRate;
   flight::FlightParams flight;
@@ -21,14 +34,7 @@ struct RuntimeParams {
   std::size_t path_max_poses = 36'000;  ///< one hour at 10 Hz; oldest dropped beyond
   std::size_t imu_queue_capacity = 4'000;
   std::size_t mapping_queue_capacity = 20'000;  ///< IMU + LiDAR messages waiting for mapping
-  int imu_thread_cpu = -1;                      ///< >= 0: pin the IMU thread to this CPU
-  bool imu_thread_fifo = false;  ///< try SCHED_FIFO for the IMU thread (needs privileges)
-  /// > 0: the IMU thread sleeps until this long before the next sample is due (from the measured
-  /// arrival period) and then polls the queue until the sample arrives, or until 4× this long
-  /// after it is due, instead of blocking: a blocked thread's wake-up costs tens of µs (futex +
-  /// scheduler; 50 µs median, ms at worst on a VM). CPU cost about window / period of one core
-  /// when samples are on time (10 % at 500 µs and 200 Hz), more while they are late. 0 = block.
-  int64_t imu_spin_window_ns = 0;
+  ImuThreadParams imu_thread;
   /// Deterministic runtime: an anchor becomes usable this long after max(scan end, the IMU time
   /// that completed the scan) — a modelled processing latency, so results are reproducible.
   int64_t modelled_latency_ns = 20'000'000;

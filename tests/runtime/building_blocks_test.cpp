@@ -111,7 +111,7 @@ TEST(FlightRuntime, PollingWaitTakesSamplesArrivingAtASteadyRate) {
     void on_odometry(const flight::FlightOutput&, int64_t) override {}
   } sink;
   RuntimeParams params;
-  params.imu_spin_window_ns = 500'000;
+  params.imu_thread.spin_window_ns = 500'000;
   FlightRuntime rt(pipeline::PipelineParams{}, params, sink);
   rt.start();
   auto next = std::chrono::steady_clock::now();
