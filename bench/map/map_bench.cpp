@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -122,6 +124,119 @@ void BM_IkdKnnIncremental(benchmark::State& state) {
   state.counters["depth"] = static_cast<double>(s.depth);
   state.counters["rebuilt_pts_per_pt"] =
       static_cast<double>(s.rebuilt_points) / static_cast<double>(pts.size());
+}
+
+/// The estimator's workload (issue #5): a 6 x 6 x 6 m room with a few boxes (the arena's map
+/// size), 2 cm noise, grown by downsampled insertion at 0.2 m voxels in scan-sized batches
+/// (~11 k points); queries are one scan's worth of surface points, one per 0.2 m voxel in
+/// voxel-key order (x, then y, then z: the estimator's VoxelFilter order), shifted 3 cm as a
+/// pose iterate would be; 9 neighbours within sqrt(5) m (k + 1 of scan_registration's search).
+struct ScanWorkload {
+  Points map_pts;
+  Points queries;
+};
+std::vector<Rect> room_scene() {
+  std::vector<Rect> r;
+  const float L = 6, W = 6, H = 6;
+  const Eigen::Vector3f o(-3, -3, 0);
+  r.push_back({o, {L, 0, 0}, {0, W, 0}});
+  r.push_back({o + Eigen::Vector3f(0, 0, H), {L, 0, 0}, {0, W, 0}});
+  r.push_back({o, {L, 0, 0}, {0, 0, H}});
+  r.push_back({o + Eigen::Vector3f(0, W, 0), {L, 0, 0}, {0, 0, H}});
+  r.push_back({o, {0, W, 0}, {0, 0, H}});
+  r.push_back({o + Eigen::Vector3f(L, 0, 0), {0, W, 0}, {0, 0, H}});
+  const std::array<std::array<float, 6>, 4> boxes{{{-1.5f, 2.0f, 0, 1.0f, 0.8f, 0.8f},
+                                                   {1.0f, -2.7f, 0, 0.6f, 0.6f, 0.6f},
+                                                   {2.0f, 2.0f, 0, 0.9f, 0.5f, 0.5f},
+                                                   {-2.9f, 0.2f, 3, 0.1f, 1.2f, 2.0f}}};
+  for (const auto& bx : boxes) {
+    const Eigen::Vector3f c(bx[0], bx[1], bx[2]);
+    const float sx = bx[3], sy = bx[4], sz = bx[5];
+    r.push_back({c + Eigen::Vector3f(0, 0, sz), {sx, 0, 0}, {0, sy, 0}});  // top
+    r.push_back({c, {sx, 0, 0}, {0, 0, sz}});
+    r.push_back({c + Eigen::Vector3f(0, sy, 0), {sx, 0, 0}, {0, 0, sz}});
+    r.push_back({c, {0, sy, 0}, {0, 0, sz}});
+    r.push_back({c + Eigen::Vector3f(sx, 0, 0), {0, sy, 0}, {0, 0, sz}});
+  }
+  return r;
+}
+Points sample_rects(const std::vector<Rect>& rects, std::size_t n, float noise_m,
+                    std::uint32_t seed) {
+  std::vector<float> cum;
+  float total = 0;
+  for (const auto& r : rects) cum.push_back(total += r.area());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u01(0, 1);
+  std::normal_distribution<float> noise(0, noise_m);
+  Points pts(n);
+  for (auto& p : pts) {
+    const float pick = u01(rng) * total;
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), pick) - cum.begin());
+    const Rect& r = rects[std::min(i, rects.size() - 1)];
+    p = r.origin + u01(rng) * r.a + u01(rng) * r.b +
+        Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
+  }
+  return pts;
+}
+const ScanWorkload& scan_workload() {
+  static const ScanWorkload w = [] {
+    ScanWorkload s;
+    const auto rects = room_scene();
+    IkdTreeParams params;
+    params.downsample_voxel_m = 0.2f;
+    IkdTree tree(params);
+    const auto grow = sample_rects(rects, 60 * 2000, 0.02f, 11);
+    for (std::size_t b = 0; b < grow.size(); b += 2000) {
+      tree.add_points(std::span(grow).subspan(b, 2000), true);
+    }
+    s.map_pts = tree.flatten();
+    // One point per 0.2 m voxel, in (x, y, z) voxel-key order.
+    const auto scan = sample_rects(rects, 4000, 0.02f, 12);
+    std::vector<std::pair<std::array<int, 3>, Eigen::Vector3f>> keyed;
+    for (const auto& p : scan) {
+      keyed.push_back(
+          {{static_cast<int>(std::floor(p.x() / 0.2f)), static_cast<int>(std::floor(p.y() / 0.2f)),
+            static_cast<int>(std::floor(p.z() / 0.2f))},
+           p});
+    }
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const Eigen::Vector3f shift(0.03f, -0.02f, 0.01f);
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+      if (i > 0 && keyed[i].first == keyed[i - 1].first) continue;
+      s.queries.push_back(keyed[i].second + shift);
+    }
+    return s;
+  }();
+  return w;
+}
+constexpr int kScanK = 9;
+constexpr float kScanMaxDistM = 2.2360680f;  // sqrt(5)
+
+/// One pass over the scan's queries per iteration; tree grown as the estimator grows it.
+void BM_IkdKnnScan(benchmark::State& state) {
+  const ScanWorkload& w = scan_workload();
+  IkdTreeParams params;
+  params.downsample_voxel_m = 0.2f;
+  IkdTree tree(params);
+  for (std::size_t b = 0; b < w.map_pts.size(); b += 2000) {
+    tree.add_points(
+        std::span(w.map_pts).subspan(b, std::min<std::size_t>(2000, w.map_pts.size() - b)), false);
+  }
+  KnnResult r;
+  for (auto _ : state) {
+    for (const auto& q : w.queries) {
+      tree.knn(q, kScanK, kScanMaxDistM, r);
+      benchmark::DoNotOptimize(r.sq_dist_m2.data());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.queries.size()));
+  state.counters["map_points"] = static_cast<double>(tree.size());
+  state.counters["queries"] = static_cast<double>(w.queries.size());
+  state.counters["ns_per_query"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * w.queries.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_BruteForceKnn(benchmark::State& state) {
@@ -304,6 +419,26 @@ void BM_NanoflannKnn(benchmark::State& state) {
       static_cast<double>(index.usedMemory(index)) / static_cast<double>(pts.size());
 }
 
+/// BM_IkdKnnScan's workload on a static nanoflann tree (unbounded: knnSearch has no radius).
+void BM_NanoflannKnnScan(benchmark::State& state) {
+  const ScanWorkload& w = scan_workload();
+  CloudAdaptor cloud{&w.map_pts};
+  NanoTree index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  index.buildIndex();
+  std::uint32_t idx[kScanK];
+  float d2[kScanK];
+  for (auto _ : state) {
+    for (const auto& q : w.queries) {
+      index.knnSearch(q.data(), kScanK, idx, d2);
+      benchmark::DoNotOptimize(d2);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.queries.size()));
+  state.counters["ns_per_query"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * w.queries.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_NanoflannBuild(benchmark::State& state) {
   const auto pts = sample_scene(static_cast<std::size_t>(state.range(0)), 1);
   CloudAdaptor cloud{&pts};
@@ -321,8 +456,10 @@ void BM_NanoflannBuild(benchmark::State& state) {
 // 1e4: the size of the estimator's local map on the 60 s arena flight (~11 k points).
 BENCHMARK(BM_IkdKnn)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
 BENCHMARK(BM_IkdKnnIncremental)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_IkdKnnScan)->Unit(benchmark::kMicrosecond);
 #ifdef FRLIO_HAVE_NANOFLANN
 BENCHMARK(BM_NanoflannKnn)->Arg(10'000)->Arg(100'000)->Arg(1'000'000);
+BENCHMARK(BM_NanoflannKnnScan)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NanoflannBuild)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 #endif
 BENCHMARK(BM_BruteForceKnn)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMicrosecond);

@@ -9,16 +9,27 @@
 // applied at once, per point), readers compose the pending operations of the ancestors on the way
 // down and never mutate. Points disappear physically only when a partial rebuild re-lays their
 // subtree; a full bucket that receives a point splits, keeping every point and its flags.
+// The k-NN is iterative and nearly branch-free on its data-dependent tests (docs/map.md, "k-NN").
 #include "map/ikd_tree.hpp"
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+// SSE2 (baseline on x86-64) for the k-NN's distance lanes and masks; elsewhere, or with
+// FRLIO_IKD_SCALAR (tested: frlio_map_scalar_tests), plain loops with the same float results.
+#if defined(__SSE2__) && !defined(FRLIO_IKD_SCALAR)
+#define FRLIO_IKD_SSE2 1
+#include <emmintrin.h>
+#else
+#define FRLIO_IKD_SSE2 0
+#endif
 
 namespace frlio::map {
 namespace {
@@ -27,6 +38,10 @@ constexpr std::uint32_t kNil = std::numeric_limits<std::uint32_t>::max();
 
 /// Points per leaf bucket. 16 measured best on the scan bench (docs/map.md, "Leaf buckets").
 constexpr std::uint32_t kBucketCapacity = 16;
+
+/// Inline stack of the iterative k-NN: deeper than any tree of up to ~1e9 points under the
+/// default balance criterion; deeper paths (large min_rebuild_size) continue recursively.
+constexpr std::size_t kKnnStackDepth = 64;
 
 /// Operation applied to a whole subtree. kDsDelete absorbs everything; otherwise the newest
 /// of kDelete / kRestore wins (restore never touches downsample-deleted points).
@@ -111,16 +126,65 @@ float sq_dist(float px, float py, float pz, const Eigen::Vector3f& q) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/// Squared distance from q to the node's AABB; never exceeds sq_dist() of a point inside it
-/// (float subtraction and squaring are monotone), so pruning on it is exact.
-float box_sq_dist(const Node& n, const Eigen::Vector3f& q) {
-  float d2 = 0.0f;
-  for (int a = 0; a < 3; ++a) {
-    // At most one of the two is positive (lo <= hi); branch-free.
-    const float d = std::max(n.lo[a] - q[a], 0.0f) + std::max(q[a] - n.hi[a], 0.0f);
-    d2 += d * d;
+/// cond ? a : b without a branch: which child is near depends on the query, and GCC emits a
+/// float comparison feeding a select as a branch (mispredicted ~13 times per 9-NN query).
+std::uint32_t pick(bool cond, std::uint32_t a, std::uint32_t b) {
+  const std::uint32_t mask = 0u - static_cast<std::uint32_t>(cond);
+  return (a & mask) | (b & ~mask);
+}
+
+/// A k-NN query point, also as SSE lanes (xyz0 and one broadcast per axis), built once per
+/// query for the inner tests.
+struct KnnQuery {
+  Eigen::Vector3f p;
+#if FRLIO_IKD_SSE2
+  __m128 xyz;
+  __m128 x;
+  __m128 y;
+  __m128 z;
+#endif
+  explicit KnnQuery(const Eigen::Vector3f& q) : p(q) {
+#if FRLIO_IKD_SSE2
+    xyz = _mm_setr_ps(q.x(), q.y(), q.z(), 0.0f);
+    x = _mm_set1_ps(q.x());
+    y = _mm_set1_ps(q.y());
+    z = _mm_set1_ps(q.z());
+#endif
   }
-  return d2;
+};
+
+/// Squared distance from q to the node's AABB; never exceeds sq_dist() of a point inside it
+/// (float subtraction and squaring are monotone, and the sum runs in sq_dist()'s order), so
+/// pruning on it is exact. Branch-free: the k-NN's pruning tests are data-dependent, and as
+/// branches (GCC keeps float selects and std::max as branches without -ffinite-math-only) they
+/// mispredicted ~14 times per query on the scan workload (callgrind).
+float box_sq_dist(const Node& n, const KnnQuery& q) {
+#if FRLIO_IKD_SSE2
+  // lo and hi are adjacent: lanes (lo0 lo1 lo2 hi0) and (lo2 hi0 hi1 hi2) shuffled to
+  // (hi0 hi1 hi2 hi2). Lane 3 is never summed; it holds coordinates, never the bits of the
+  // following integer fields (denormal floats, slow on some CPUs).
+  static_assert(offsetof(Node, hi) == offsetof(Node, lo) + 3 * sizeof(float));
+  const __m128 zero = _mm_setzero_ps();
+  const __m128 lo = _mm_loadu_ps(n.lo.data());
+  const __m128 hi_shifted = _mm_loadu_ps(n.lo.data() + 2);
+  const __m128 hi = _mm_shuffle_ps(hi_shifted, hi_shifted, _MM_SHUFFLE(3, 3, 2, 1));
+  const __m128 below = _mm_max_ps(_mm_sub_ps(lo, q.xyz), zero);
+  const __m128 above = _mm_max_ps(_mm_sub_ps(q.xyz, hi), zero);
+  const __m128 d = _mm_add_ps(below, above);  // at most one of the two is positive (lo <= hi)
+  const __m128 sq = _mm_mul_ps(d, d);
+  const __m128 xy = _mm_add_ss(sq, _mm_shuffle_ps(sq, sq, _MM_SHUFFLE(1, 1, 1, 1)));
+  return _mm_cvtss_f32(_mm_add_ss(xy, _mm_shuffle_ps(sq, sq, _MM_SHUFFLE(2, 2, 2, 2))));
+#else
+  const auto axis_d = [&](int a) {
+    const float below = n.lo[a] - q.p[a];
+    const float above = q.p[a] - n.hi[a];
+    return (below > 0.0f ? below : 0.0f) + (above > 0.0f ? above : 0.0f);
+  };
+  const float dx = axis_d(0);
+  const float dy = axis_d(1);
+  const float dz = axis_d(2);
+  return dx * dx + dy * dy + dz * dz;
+#endif
 }
 
 bool finite(const Eigen::Vector3f& p) {
@@ -171,6 +235,42 @@ bool reader_subtree_empty(const Node& n, Op inherited) {
     default:
       return true;
   }
+}
+
+/// Lanes of a bucket whose point is valid under the inherited op (bit i: point i; lanes past
+/// the bucket's size are meaningless), as point_valid() decides.
+std::uint32_t valid_lanes(const Bucket& b, Op inherited) {
+  if (inherited == kDelete || inherited == kDsDelete) return 0;
+  const std::uint8_t dead = inherited == kRestore ? kFlagDsDeleted : kFlagDeleted;
+#if FRLIO_IKD_SSE2
+  const __m128i f = _mm_load_si128(reinterpret_cast<const __m128i*>(b.flags.data()));
+  const __m128i alive =
+      _mm_cmpeq_epi8(_mm_and_si128(f, _mm_set1_epi8(static_cast<char>(dead))), _mm_setzero_si128());
+  return static_cast<std::uint32_t>(_mm_movemask_epi8(alive));
+#else
+  std::uint32_t m = 0;
+  for (std::uint32_t i = 0; i < kBucketCapacity; ++i) {
+    m |= static_cast<std::uint32_t>((b.flags[i] & dead) == 0) << i;
+  }
+  return m;
+#endif
+}
+
+/// sq_dist() of every lane of a bucket (lanes past its size hold stale finite values).
+void bucket_sq_dists(const Bucket& b, const KnnQuery& q, std::array<float, kBucketCapacity>& d2) {
+#if FRLIO_IKD_SSE2
+  for (std::uint32_t c = 0; c < kBucketCapacity; c += 4) {
+    const __m128 dx = _mm_sub_ps(_mm_load_ps(b.x.data() + c), q.x);
+    const __m128 dy = _mm_sub_ps(_mm_load_ps(b.y.data() + c), q.y);
+    const __m128 dz = _mm_sub_ps(_mm_load_ps(b.z.data() + c), q.z);
+    // (dx² + dy²) + dz², sq_dist()'s order: the same float bits.
+    const __m128 s =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    _mm_storeu_ps(d2.data() + c, s);
+  }
+#else
+  for (std::uint32_t i = 0; i < kBucketCapacity; ++i) d2[i] = sq_dist(b.x[i], b.y[i], b.z[i], q.p);
+#endif
 }
 
 // ---- Regions for the box operations: exact point predicate plus AABB tests for pruning. ----
@@ -273,13 +373,89 @@ bool candidate_less(const Candidate& a, const Candidate& b) {
   return false;
 }
 
-/// The k smallest candidates seen so far (candidate_less order). For the usual small k a sorted
-/// inline array (insertion is a few moves, limit() a load); beyond that a bounded max-heap.
-/// Both keep the same set: a candidate enters only when it precedes the current worst.
+// ---- 16-lane float masks (bit j: lane j) for the k-NN's small sets; SSE2 when available. ----
+constexpr std::size_t kLanes = 16;
+static_assert(kLanes == kBucketCapacity, "a bucket's distances are one lane set");
+using Lanes = std::array<float, kLanes>;
+
+#if FRLIO_IKD_SSE2
+template <typename Cmp>
+std::uint32_t lane_mask(const Lanes& a, float v, Cmp cmp) {
+  const __m128 vv = _mm_set1_ps(v);
+  std::uint32_t m = 0;
+  for (std::size_t c = 0; c < kLanes / 4; ++c) {
+    const auto bits = _mm_movemask_ps(cmp(_mm_loadu_ps(a.data() + 4 * c), vv));
+    m |= static_cast<std::uint32_t>(bits) << (4 * c);
+  }
+  return m;
+}
+std::uint32_t mask_less_equal(const Lanes& a, float v) {
+  return lane_mask(a, v, [](__m128 x, __m128 y) { return _mm_cmple_ps(x, y); });
+}
+std::uint32_t mask_equal(const Lanes& a, float v) {
+  return lane_mask(a, v, [](__m128 x, __m128 y) { return _mm_cmpeq_ps(x, y); });
+}
+/// Lanes satisfying cmp(a[j], v), summed in a register (popcount is not baseline x86-64).
+template <typename Cmp>
+int lane_count(const Lanes& a, float v, Cmp cmp) {
+  const __m128 vv = _mm_set1_ps(v);
+  __m128i acc = _mm_setzero_si128();
+  for (std::size_t c = 0; c < kLanes / 4; ++c) {
+    acc = _mm_sub_epi32(acc, _mm_castps_si128(cmp(_mm_loadu_ps(a.data() + 4 * c), vv)));
+  }
+  acc = _mm_add_epi32(acc, _mm_shuffle_epi32(acc, _MM_SHUFFLE(1, 0, 3, 2)));
+  acc = _mm_add_epi32(acc, _mm_shuffle_epi32(acc, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm_cvtsi128_si32(acc);
+}
+int count_less(const Lanes& a, float v) {
+  return lane_count(a, v, [](__m128 x, __m128 y) { return _mm_cmplt_ps(x, y); });
+}
+float lanes_max(const Lanes& a) {
+  const __m128 m01 = _mm_max_ps(_mm_loadu_ps(a.data()), _mm_loadu_ps(a.data() + 4));
+  const __m128 m23 = _mm_max_ps(_mm_loadu_ps(a.data() + 8), _mm_loadu_ps(a.data() + 12));
+  __m128 m = _mm_max_ps(m01, m23);
+  m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
+  m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm_cvtss_f32(m);
+}
+#else
+template <typename Cmp>
+std::uint32_t lane_mask(const Lanes& a, float v, Cmp cmp) {
+  std::uint32_t m = 0;
+  for (std::size_t j = 0; j < kLanes; ++j) m |= static_cast<std::uint32_t>(cmp(a[j], v)) << j;
+  return m;
+}
+std::uint32_t mask_less_equal(const Lanes& a, float v) {
+  return lane_mask(a, v, [](float x, float y) { return x <= y; });
+}
+std::uint32_t mask_equal(const Lanes& a, float v) {
+  return lane_mask(a, v, [](float x, float y) { return x == y; });
+}
+int count_less(const Lanes& a, float v) {
+  int n = 0;
+  for (const float x : a) n += x < v ? 1 : 0;
+  return n;
+}
+float lanes_max(const Lanes& a) {
+  float m = a[0];
+  for (std::size_t j = 1; j < kLanes; ++j) m = a[j] > m ? a[j] : m;
+  return m;
+}
+#endif
+
+/// The k smallest candidates seen so far (candidate_less order). For the usual small k an
+/// unsorted inline set whose worst entry is found by a 16-lane max (no data-dependent branch
+/// per offer: the sorted insertion it replaced mispredicted ~20 times per 9-NN query), sorted
+/// once at the end by rank; beyond that a bounded max-heap. Both keep the same set: a
+/// candidate enters only when it precedes the current worst.
 class KnnHeap {
  public:
   KnnHeap(std::size_t k, float max_d2) : k_(k), limit_(max_d2) {
-    if (k_ > inline_.size()) heap_vec_.reserve(k_);
+    if (k_ > kLanes) {
+      heap_vec_.reserve(k_);
+    } else {
+      d2_.fill(-std::numeric_limits<float>::infinity());  // empty lanes never the max
+    }
   }
   bool full() const { return count_ == k_; }
   /// Candidates farther than this can never enter: max_d2, then the k-th distance once full.
@@ -287,33 +463,56 @@ class KnnHeap {
   float limit() const { return limit_; }
   /// Precondition: d2 <= limit().
   void offer(float d2, const P3& p) {
-    const Candidate c{d2, p};
-    // Below the limit it enters; at the limit of a full set only by the coordinate tie rule.
-    if (full() && d2 == limit_ && !candidate_less(c, worst())) return;
-    if (k_ <= inline_.size()) {
-      offer_sorted(c);
-    } else {
-      offer_heap(c);
+    if (k_ > kLanes) {
+      offer_heap({d2, p});
+      return;
     }
-    if (full()) limit_ = worst().d2;
+    if (count_ < k_) {
+      d2_[count_] = d2;
+      p_[count_] = p;
+      if (++count_ == k_) find_worst();
+      return;
+    }
+    // At the limit of a full set a candidate enters only by the coordinate tie rule.
+    if (d2 == limit_ && !candidate_less({d2, p}, {d2_[worst_], p_[worst_]})) return;
+    d2_[worst_] = d2;
+    p_[worst_] = p;
+    find_worst();
   }
   std::span<Candidate> sorted() {
-    if (k_ <= inline_.size()) return {inline_.data(), count_};
-    std::sort_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
-    return {heap_vec_.data(), count_};
+    if (k_ > kLanes) {
+      std::sort_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
+      return {heap_vec_.data(), count_};
+    }
+    // Each entry's rank is the number of smaller distances (the empty lanes, -inf, precede
+    // every entry). Distinct distances give distinct ranks; equal distances (rare) share one
+    // and need the coordinate rule: a sort.
+    const int empty = static_cast<int>(kLanes - count_);
+    std::uint32_t ranks_taken = 0;
+    for (std::size_t i = 0; i < count_; ++i) {
+      const auto r = static_cast<std::size_t>(count_less(d2_, d2_[i]) - empty);
+      ranks_taken |= std::uint32_t{1} << r;
+      sorted_[r] = {d2_[i], p_[i]};
+    }
+    if (ranks_taken != (std::uint32_t{1} << count_) - 1u) {
+      for (std::size_t i = 0; i < count_; ++i) sorted_[i] = {d2_[i], p_[i]};
+      std::sort(sorted_.begin(), sorted_.begin() + static_cast<std::ptrdiff_t>(count_),
+                candidate_less);
+    }
+    return {sorted_.data(), count_};
   }
 
  private:
-  const Candidate& worst() const {
-    return k_ <= inline_.size() ? inline_[count_ - 1] : heap_vec_.front();
-  }
-  void offer_sorted(const Candidate& c) {
-    std::size_t i = full() ? count_ - 1 : count_++;  // a full array drops its last entry
-    while (i > 0 && candidate_less(c, inline_[i - 1])) {
-      inline_[i] = inline_[i - 1];
-      --i;
+  /// The worst entry of the full inline set: the largest distance, ties by coordinates.
+  void find_worst() {
+    const float m = lanes_max(d2_);
+    std::uint32_t at_max = mask_equal(d2_, m);
+    worst_ = static_cast<std::size_t>(std::countr_zero(at_max));
+    for (at_max &= at_max - 1; at_max != 0; at_max &= at_max - 1) {  // rare: a tie at the max
+      const auto j = static_cast<std::size_t>(std::countr_zero(at_max));
+      if (candidate_less({d2_[worst_], p_[worst_]}, {d2_[j], p_[j]})) worst_ = j;
     }
-    inline_[i] = c;
+    limit_ = m;
   }
   void offer_heap(const Candidate& c) {
     if (count_ < k_) {
@@ -321,15 +520,20 @@ class KnnHeap {
       ++count_;
       std::push_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
     } else {
+      if (c.d2 == limit_ && !candidate_less(c, heap_vec_.front())) return;
       std::pop_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
       heap_vec_.back() = c;
       std::push_heap(heap_vec_.begin(), heap_vec_.end(), candidate_less);
     }
+    if (full()) limit_ = heap_vec_.front().d2;
   }
   std::size_t k_;
   std::size_t count_ = 0;
   float limit_;
-  std::array<Candidate, 16> inline_{};
+  std::size_t worst_ = 0;  // inline set, once full
+  alignas(16) Lanes d2_;
+  std::array<P3, kLanes> p_;
+  std::array<Candidate, kLanes> sorted_;
   std::vector<Candidate> heap_vec_;
 };
 
@@ -810,16 +1014,18 @@ struct IkdTree::Impl {
     collect_if(n.right, below, pred, out);
   }
 
-  /// Every valid point of a bucket within heap.limit(). Distances for all lanes first (a
-  /// fixed-length loop the compiler vectorises), then the few candidates are offered.
-  void knn_bucket(const Node& n, Op inherited, const Eigen::Vector3f& q, KnnHeap& heap) const {
+  /// Every valid point of a bucket within heap.limit(). All 16 distances first (SSE2 lanes),
+  /// then one mask of the lanes that are stored, valid and within the limit, so that only
+  /// candidates cost a branch.
+  void knn_bucket(const Node& n, Op inherited, const KnnQuery& q, KnnHeap& heap) const {
     const Bucket& b = buckets[n.left];
-    std::array<float, kBucketCapacity> d2;
-    for (std::uint32_t i = 0; i < kBucketCapacity; ++i) d2[i] = sq_dist(b.x[i], b.y[i], b.z[i], q);
-    for (std::uint32_t i = 0; i < n.size; ++i) {
-      if (d2[i] <= heap.limit() && point_valid(b.flags[i], inherited)) {
-        heap.offer(d2[i], bucket_point(b, i));
-      }
+    alignas(16) Lanes d2;
+    bucket_sq_dists(b, q, d2);
+    const std::uint32_t stored = (std::uint32_t{1} << n.size) - 1u;
+    std::uint32_t m = mask_less_equal(d2, heap.limit()) & stored & valid_lanes(b, inherited);
+    for (; m != 0; m &= m - 1) {
+      const auto i = static_cast<std::uint32_t>(std::countr_zero(m));
+      if (d2[i] <= heap.limit()) heap.offer(d2[i], bucket_point(b, i));  // the limit shrinks
     }
   }
 
@@ -828,7 +1034,63 @@ struct IkdTree::Impl {
   /// equal to the limit is still searched (a tie there may win by coordinates). Both bounds never
   /// exceed the float distance of any point behind them (float subtraction and squaring are
   /// monotone), so pruning is exact.
-  void knn(std::uint32_t idx, Op inherited, const Eigen::Vector3f& q, KnnHeap& heap) const {
+  ///
+  /// Iterative: the descent goes straight down the near sides to a bucket and only then, on the
+  /// way back up, offers each internal node's own point and tries its far side. The first bucket
+  /// fills the heap, so most internal points and far sides meet a tight limit instead of
+  /// max_dist (the result is the same set: it depends only on which points are offered within
+  /// the final limit, not on the order). A path deeper than the inline stack (only possible with
+  /// a large min_rebuild_size) continues recursively.
+  void knn(std::uint32_t root_idx, const KnnQuery& q, KnnHeap& heap) const {
+    struct Pending {
+      std::uint32_t idx;  // an internal node whose near side is being searched
+      Op inherited;       // the composed pending ops of its ancestors
+    };
+    std::array<Pending, kKnnStackDepth> stack;
+    std::size_t top = 0;
+    std::uint32_t idx = root_idx;
+    Op inherited = kNone;
+    for (;;) {
+      // Descend: near sides down to a bucket, an empty side or a pruned subtree.
+      while (idx != kNil) {
+        const Node& n = nodes[idx];
+        if (reader_subtree_empty(n, inherited) || box_sq_dist(n, q) > heap.limit()) break;
+        if (n.is_bucket()) {
+          knn_bucket(n, inherited, q, heap);
+          break;
+        }
+        if (top == stack.size()) {
+          knn_recursive(idx, inherited, q, heap);
+          break;
+        }
+        stack[top++] = {idx, inherited};
+        inherited = compose(n.pending(), inherited);
+        idx = pick(q.p[n.axis] - n.p[n.axis] < 0.0f, n.left, n.right);
+      }
+      // Unwind to the next far side worth searching.
+      idx = kNil;
+      while (top > 0 && idx == kNil) {
+        const Pending pend = stack[--top];
+        const Node& n = nodes[pend.idx];
+        if (point_valid(n.flags, pend.inherited)) {
+          const float d2 = sq_dist(n.p[0], n.p[1], n.p[2], q.p);
+          if (d2 <= heap.limit()) heap.offer(d2, n.p);
+        }
+        const float diff = q.p[n.axis] - n.p[n.axis];
+        // Left holds coordinates <= the split, right >= it (insert: < goes left; build:
+        // nth_element).
+        const std::uint32_t far = pick(diff < 0.0f, n.right, n.left);
+        if (far != kNil && diff * diff <= heap.limit()) {
+          idx = far;
+          inherited = compose(n.pending(), pend.inherited);
+        }
+      }
+      if (idx == kNil) return;
+    }
+  }
+
+  /// The same search, recursive (paths deeper than knn()'s inline stack).
+  void knn_recursive(std::uint32_t idx, Op inherited, const KnnQuery& q, KnnHeap& heap) const {
     const Node& n = nodes[idx];
     if (reader_subtree_empty(n, inherited)) return;
     if (box_sq_dist(n, q) > heap.limit()) return;
@@ -837,16 +1099,15 @@ struct IkdTree::Impl {
       return;
     }
     if (point_valid(n.flags, inherited)) {
-      const float d2 = sq_dist(n.p[0], n.p[1], n.p[2], q);
+      const float d2 = sq_dist(n.p[0], n.p[1], n.p[2], q.p);
       if (d2 <= heap.limit()) heap.offer(d2, n.p);
     }
     const Op below = compose(n.pending(), inherited);
-    const float diff = q[n.axis] - n.p[n.axis];
-    // Left holds coordinates <= the split, right >= it (insert: < goes left; build: nth_element).
+    const float diff = q.p[n.axis] - n.p[n.axis];
     const std::uint32_t near = diff < 0.0f ? n.left : n.right;
     const std::uint32_t far = diff < 0.0f ? n.right : n.left;
-    if (near != kNil) knn(near, below, q, heap);
-    if (far != kNil && diff * diff <= heap.limit()) knn(far, below, q, heap);
+    if (near != kNil) knn_recursive(near, below, q, heap);
+    if (far != kNil && diff * diff <= heap.limit()) knn_recursive(far, below, q, heap);
   }
 
   /// Depth of the equivalent point-per-node tree: a bucket of n points counts as the
@@ -938,13 +1199,13 @@ void IkdTree::knn(const Eigen::Vector3f& query, int k, float max_dist_m, KnnResu
       max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
   // Never more than the tree holds: a huge k must not become a huge allocation.
   KnnHeap heap(std::min(static_cast<std::size_t>(k), size()), max_d2);
-  m.knn(m.root, kNone, query, heap);
+  m.knn(m.root, KnnQuery(query), heap);
   const auto found = heap.sorted();
-  out.points.reserve(found.size());
-  out.sq_dist_m2.reserve(found.size());
-  for (const Candidate& c : found) {
-    out.points.push_back(to_vec(c.p));
-    out.sq_dist_m2.push_back(c.d2);
+  out.points.resize(found.size());
+  out.sq_dist_m2.resize(found.size());
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    out.points[i] = to_vec(found[i].p);
+    out.sq_dist_m2[i] = found[i].d2;
   }
 }
 
