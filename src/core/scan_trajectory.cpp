@@ -36,37 +36,49 @@ void ScanTrajectory::pose_at(int64_t t_ns, std::size_t k, Eigen::Matrix3d& R_w_i
 std::size_t deskew_to_end(std::span<const LidarPoint> points, const ScanTrajectory& trajectory,
                           const NavState& e, std::vector<Eigen::Vector3f>& out) {
   out.clear();
-  out.reserve(points.size());
   if (trajectory.empty()) return points.size();
-  std::size_t skipped = 0;
-  std::size_t seg = 0;
-  // Consecutive points often share a stamp (or nearly): cache the last pose.
-  int64_t cached_t = 0;
-  bool have_cache = false;
-  Eigen::Matrix3d R_tau;
-  Eigen::Vector3d p_tau;
-  Eigen::Matrix3d A;  // R_i_lᵀ R_eᵀ R_τ R_i_l
-  Eigen::Vector3d b;  // R_i_lᵀ (R_eᵀ (R_τ t_i_l + p_τ − p_e) − t_i_l)
-  const Eigen::Matrix3d Re_t = e.R_w_i.transpose();
+  out.resize(points.size());  // Vector3f's default constructor leaves it uninitialised: cheap
+  // With q = R_i_l p_l + t_i_l, R_τ = R_s Exp(ω dt), p_τ = p_s + v dt + ½ a dt² and
+  // G = R_i_lᵀ R_eᵀ the point formula becomes p_l' = M Exp(ω dt) q + c + dt (u + dt w) with
+  // per-segment M = G R_s, c = G (p_s − p_e) − R_i_lᵀ t_i_l, u = G v, w = ½ G a: each point costs
+  // one vector Rodrigues rotation and one 3×3 product, no trigonometry for ω dt < 0.05 rad.
   const Eigen::Matrix3d Ril_t = e.R_i_l.transpose();
+  const Eigen::Matrix3d G = Ril_t * e.R_w_i.transpose();
+  const Eigen::Vector3d c_end = Ril_t * e.t_i_l;
+  const bool identity_extrinsic = e.R_i_l == Eigen::Matrix3d::Identity();
+  const std::span<const TrajectorySegment> segs = trajectory.segments();
+  std::size_t seg = 0;
+  bool have_seg = false;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), u = c, w = c, omega = c;
+  int64_t t0_ns = 0;
+  std::size_t n = 0;
   for (const LidarPoint& pt : points) {
-    if (!std::isfinite(pt.x_m) || !std::isfinite(pt.y_m) || !std::isfinite(pt.z_m)) {
-      ++skipped;
-      continue;
+    if (!std::isfinite(pt.x_m) || !std::isfinite(pt.y_m) || !std::isfinite(pt.z_m)) continue;
+    // segment_index(t, seg), inlined: points are time sorted, so this rarely moves.
+    std::size_t k = seg;
+    if (k > 0 && segs[k].t0_ns > pt.t_ns) k = 0;
+    while (k + 1 < segs.size() && segs[k + 1].t0_ns <= pt.t_ns) ++k;
+    if (!have_seg || k != seg) {
+      const TrajectorySegment& s = segs[k];
+      M = G * s.R_w_i;
+      c = G * (s.p_w_i - e.p_w_i) - c_end;
+      u = G * s.v_w;
+      w = 0.5 * (G * s.a_w);
+      omega = s.omega_i;
+      t0_ns = s.t0_ns;
+      seg = k;
+      have_seg = true;
     }
-    if (!have_cache || pt.t_ns != cached_t) {
-      seg = trajectory.segment_index(pt.t_ns, seg);
-      trajectory.pose_at(pt.t_ns, seg, R_tau, p_tau);
-      const Eigen::Matrix3d Re_Rtau = Re_t * R_tau;
-      A = Ril_t * Re_Rtau * e.R_i_l;
-      b = Ril_t * (Re_Rtau * e.t_i_l + Re_t * (p_tau - e.p_w_i) - e.t_i_l);
-      cached_t = pt.t_ns;
-      have_cache = true;
-    }
+    const double dt = 1e-9 * double(pt.t_ns - t0_ns);
     const Eigen::Vector3d p_l(pt.x_m, pt.y_m, pt.z_m);
-    out.push_back((A * p_l + b).cast<float>());
+    const Eigen::Vector3d q = identity_extrinsic ? Eigen::Vector3d(p_l + e.t_i_l)
+                                                 : Eigen::Vector3d(e.R_i_l * p_l + e.t_i_l);
+    const Eigen::Vector3d r = so3::exp_apply(omega * dt, q);
+    out[n++] = (M * r + c + dt * (u + dt * w)).cast<float>();
   }
-  return skipped;
+  out.resize(n);
+  return points.size() - n;
 }
 
 }  // namespace frlio::core

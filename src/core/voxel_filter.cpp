@@ -3,34 +3,41 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <climits>
 #include <cmath>
 
 namespace frlio::core {
 namespace {
 
-// 21 bits per axis, offset so negative cells are positive: ±2^20 cells (±524 km at 0.5 m).
-constexpr int64_t kOffset = int64_t{1} << 20;
-constexpr int64_t kMask = (int64_t{1} << 21) - 1;
+// Cells are clamped to ±2^20 per axis (±524 km at 0.5 m), so any box of them packs in 63 bits.
+constexpr int64_t kCellLimit = int64_t{1} << 20;
 
-uint64_t cell(float v, double inv_leaf) {
+int32_t cell(float v, double inv_leaf) {
   const double c = std::floor(double(v) * inv_leaf);
-  const int64_t i = std::clamp<int64_t>(static_cast<int64_t>(c), -kOffset, kOffset - 1);
-  return static_cast<uint64_t>((i + kOffset) & kMask);
+  return static_cast<int32_t>(std::clamp<double>(c, -double(kCellLimit), double(kCellLimit - 1)));
 }
 
-// Stable LSD radix sort by key, 11-bit digits: the keys are pushed in index order, so the
-// result is ordered by (key, index), exactly what std::sort of the pairs gives, in linear time.
+int bit_width(int64_t span) {
+  return span <= 0 ? 0 : std::bit_width(static_cast<uint64_t>(span));
+}
+
+// Stable LSD radix sort by key, 11-bit digits over the `key_bits` low bits: the keys are pushed
+// in index order, so the result is ordered by (key, index), exactly what std::sort of the pairs
+// gives, in linear time.
 void radix_sort_by_key(std::vector<std::pair<uint64_t, uint32_t>>& v,
-                       std::vector<std::pair<uint64_t, uint32_t>>& tmp) {
+                       std::vector<std::pair<uint64_t, uint32_t>>& tmp, int key_bits) {
   constexpr int kBits = 11;
-  constexpr int kDigits = (63 + kBits - 1) / kBits;  // keys use 63 bits
+  constexpr int kMaxDigits = (63 + kBits - 1) / kBits;
   constexpr std::size_t kBuckets = std::size_t{1} << kBits;
-  std::array<std::array<uint32_t, kBuckets>, kDigits> count{};
+  const int digits = (key_bits + kBits - 1) / kBits;
+  std::array<std::array<uint32_t, kBuckets>, kMaxDigits> count;
+  for (int d = 0; d < digits; ++d) count[d].fill(0);
   for (const auto& e : v) {
-    for (int d = 0; d < kDigits; ++d) ++count[d][(e.first >> (d * kBits)) & (kBuckets - 1)];
+    for (int d = 0; d < digits; ++d) ++count[d][(e.first >> (d * kBits)) & (kBuckets - 1)];
   }
   tmp.resize(v.size());
-  for (int d = 0; d < kDigits; ++d) {
+  for (int d = 0; d < digits; ++d) {
     std::array<uint32_t, kBuckets>& c = count[d];
     if (c[(v.empty() ? 0 : v[0].first >> (d * kBits)) & (kBuckets - 1)] == v.size()) continue;
     uint32_t sum = 0;
@@ -50,14 +57,32 @@ void VoxelFilter::apply(std::span<const Eigen::Vector3f> in, double leaf_m,
                         std::vector<Eigen::Vector3f>& out, VoxelRepresentative mode) {
   out.clear();
   keys_.clear();
+  cells_.clear();
   const double inv = 1.0 / leaf_m;
+  std::array<int32_t, 3> lo{INT32_MAX, INT32_MAX, INT32_MAX};
+  std::array<int32_t, 3> hi{INT32_MIN, INT32_MIN, INT32_MIN};
   for (std::size_t i = 0; i < in.size(); ++i) {
     const Eigen::Vector3f& p = in[i];
     if (!p.allFinite()) continue;
-    const uint64_t key = (cell(p.x(), inv) << 42) | (cell(p.y(), inv) << 21) | cell(p.z(), inv);
-    keys_.emplace_back(key, static_cast<uint32_t>(i));
+    const std::array<int32_t, 3> c{cell(p.x(), inv), cell(p.y(), inv), cell(p.z(), inv)};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+    cells_.push_back({c, static_cast<uint32_t>(i)});
   }
-  radix_sort_by_key(keys_, keys_scratch_);
+  // Keys relative to the scan's cell box with just the bits it spans: the same (x, y, z)
+  // lexicographic order as a fixed 21-bit-per-axis packing, in 2-3 radix passes instead of 6.
+  const int bz = bit_width(int64_t{hi[2]} - lo[2]);
+  const int by = bit_width(int64_t{hi[1]} - lo[1]);
+  const int bx = bit_width(int64_t{hi[0]} - lo[0]);
+  for (const CellIndex& e : cells_) {
+    const auto dx = static_cast<uint64_t>(int64_t{e.cell[0]} - lo[0]);
+    const auto dy = static_cast<uint64_t>(int64_t{e.cell[1]} - lo[1]);
+    const auto dz = static_cast<uint64_t>(int64_t{e.cell[2]} - lo[2]);
+    keys_.emplace_back((dx << (by + bz)) | (dy << bz) | dz, e.index);
+  }
+  radix_sort_by_key(keys_, keys_scratch_, bx + by + bz);
   std::size_t i = 0;
   while (i < keys_.size()) {
     std::size_t j = i;

@@ -2,6 +2,7 @@
 // allocation-free once warm. Hand-written: PCL's VoxelGrid is not a dependency of core.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -21,6 +22,11 @@ class VoxelFilter {
              VoxelRepresentative mode = VoxelRepresentative::kNearestToCentre);
 
  private:
+  struct CellIndex {
+    std::array<int32_t, 3> cell;
+    uint32_t index;
+  };
+  std::vector<CellIndex> cells_;
   std::vector<std::pair<uint64_t, uint32_t>> keys_;
   std::vector<std::pair<uint64_t, uint32_t>> keys_scratch_;
 };

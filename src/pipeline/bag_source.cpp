@@ -99,41 +99,41 @@ bool BagSource::next(SourceMessage& out) {
     io::codec::DecodeResult status;
     const bool is_imu = view.topic != nullptr && view.topic->name == imu_topic_;
     if (is_imu) {
-      io::msg::Imu msg;
-      status = decode(ros1_, view.data, msg);
+      status = decode(ros1_, view.data, imu_msg_);
       if (status.ok() || status.error == io::codec::DecodeError::kInconsistent) {
         if (!status.ok()) ++stats_.inconsistent_messages;
         out.kind = SourceMessage::Kind::kImu;
-        out.imu = io::codec::to_imu_sample(msg);
+        out.imu = io::codec::to_imu_sample(imu_msg_);
         ++stats_.imu_messages;
         return true;
       }
     } else {
-      io::codec::LidarPacketResult converted;
+      // Converted straight into out.lidar: its point buffer is reused from the last message.
+      io::codec::LidarConversionReport report;
       if (lidar_type_ == LidarMessageType::kLivoxCustomMsg) {
-        io::msg::CustomMsg msg;
-        status = decode(ros1_, view.data, msg);
+        status = decode(ros1_, view.data, custom_msg_);
         if (status.ok() || status.error == io::codec::DecodeError::kInconsistent) {
-          converted = io::codec::to_lidar_packet(msg);
+          report = io::codec::to_lidar_packet(custom_msg_, out.lidar);
         }
       } else {
-        io::msg::PointCloud2 msg;
-        status = decode(ros1_, view.data, msg);
+        status = decode(ros1_, view.data, cloud_msg_);
         if (status.ok() || status.error == io::codec::DecodeError::kInconsistent) {
-          converted = io::codec::to_lidar_packet(msg, time_policy_);
+          io::codec::LidarPacketResult converted =
+              io::codec::to_lidar_packet(cloud_msg_, time_policy_);
+          report = std::move(converted.report);
+          out.lidar = std::move(converted.packet);
         }
       }
       if (status.ok() || status.error == io::codec::DecodeError::kInconsistent) {
         if (!status.ok()) ++stats_.inconsistent_messages;
-        if (converted.ok()) {
-          stats_.dropped_points += static_cast<int64_t>(converted.report.dropped_nonfinite +
-                                                        converted.report.dropped_bad_time);
+        if (report.status.ok()) {
+          stats_.dropped_points +=
+              static_cast<int64_t>(report.dropped_nonfinite + report.dropped_bad_time);
           out.kind = SourceMessage::Kind::kLidar;
-          out.lidar = std::move(converted.packet);
           ++stats_.lidar_messages;
           return true;
         }
-        status = converted.report.status;
+        status = report.status;
       }
     }
     ++stats_.decode_failures;

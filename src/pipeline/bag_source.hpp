@@ -10,6 +10,9 @@
 #include "core/sensor_types.hpp"
 #include "io/bag/bag_reader.hpp"
 #include "io/codec/point_cloud2_access.hpp"
+#include "io/msg/imu.hpp"
+#include "io/msg/livox.hpp"
+#include "io/msg/point_cloud2.hpp"
 
 namespace frlio::pipeline {
 
@@ -70,6 +73,10 @@ class BagSource {
   uint64_t imu_message_count_ = 0;
   SourceStats stats_;
   std::vector<std::string> issues_;
+  // Decoded messages, reused so that their buffers stay warm (no allocation per message).
+  io::msg::Imu imu_msg_;
+  io::msg::CustomMsg custom_msg_;
+  io::msg::PointCloud2 cloud_msg_;
 };
 
 /// PointTimePolicy for PointCloud2 input: Velodyne/Ouster (lidar_type 2, 3) read the auto-detected

@@ -1,6 +1,9 @@
 // Deskew on a synthetic rotating/translating scan: every point, including offset 0 and points at
 // IMU stamps, lands where the true end-of-scan LiDAR frame sees it.
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -99,6 +102,73 @@ TEST(Deskew, PoseAtEqualsPropagatedStateAtStamps) {
     EXPECT_LT((R - states[k].R_w_i).norm(), 1e-14) << k;
     EXPECT_LT((p - states[k].p_w_i).norm(), 1e-14) << k;
   }
+}
+
+// Reference: the deskew formula evaluated literally per point with pose_at (matrix Exp).
+Eigen::Vector3d deskew_reference(const LidarPoint& pt, const ScanTrajectory& tr,
+                                 const NavState& e) {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  tr.pose_at(pt.t_ns, tr.segment_index(pt.t_ns), R, p);
+  const Eigen::Vector3d p_l(pt.x_m, pt.y_m, pt.z_m);
+  const Eigen::Vector3d p_w = R * (e.R_i_l * p_l + e.t_i_l) + p;
+  return e.R_i_l.transpose() * (e.R_w_i.transpose() * (p_w - e.p_w_i) - e.t_i_l);
+}
+
+// The per-segment factorised deskew equals the literal formula to float rounding, for any
+// extrinsic, unsorted and repeated times, points outside the trajectory (rotation > 0.05 rad:
+// the closed-form branch) and non-finite points.
+TEST(Deskew, FactorisedFormEqualsLiteralFormula) {
+  NavState x;
+  x.t_ns = 1'000'000'000;
+  x.R_w_i = so3::exp(Eigen::Vector3d(0.3, -0.2, 1.1));
+  x.p_w_i = {4.0, -1.0, 2.0};
+  x.v_w = {1.5, -0.5, 0.2};
+  ScanTrajectory tr;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {  // 20 × 5 ms with changing rates up to 4 rad/s
+    ImuInput in;
+    in.gyro_rad_s = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 4.0;
+    in.acc_m_s2 = Eigen::Vector3d(u(rng), u(rng), 9.8 + u(rng));
+    tr.push(x, in);
+    x = integrate(x, in, 0.005);
+    x.t_ns += 5'000'000;
+  }
+  std::vector<LidarPoint> pts;
+  for (int i = 0; i < 3000; ++i) {
+    LidarPoint p;
+    p.x_m = static_cast<float>(30.0 * u(rng));
+    p.y_m = static_cast<float>(30.0 * u(rng));
+    p.z_m = static_cast<float>(5.0 * u(rng));
+    // 40 ms before the first segment to 40 ms after scan end; every 7th point repeats a time.
+    const int64_t span_ns = 180'000'000;
+    p.t_ns = 1'000'000'000 - 40'000'000 + int64_t(double(span_ns) * 0.5 * (u(rng) + 1.0));
+    if (i % 7 == 6) p.t_ns = pts.back().t_ns;
+    pts.push_back(p);
+  }
+  std::sort(pts.begin(), pts.begin() + 2000,
+            [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; });
+  pts[10].x_m = std::numeric_limits<float>::quiet_NaN();
+  pts[2500].z_m = std::numeric_limits<float>::infinity();
+  for (const bool identity : {true, false}) {
+    x.R_i_l = identity ? Eigen::Matrix3d::Identity() : so3::exp(Eigen::Vector3d(0.02, -0.7, 0.1));
+    x.t_i_l = {-0.011, -0.02329, 0.04412};
+    std::vector<Eigen::Vector3f> out;
+    ASSERT_EQ(deskew_to_end(pts, tr, x, out), 2u);
+    ASSERT_EQ(out.size(), pts.size() - 2);
+    std::size_t j = 0;
+    double max_rel = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (i == 10 || i == 2500) continue;
+      const Eigen::Vector3d ref = deskew_reference(pts[i], tr, x);
+      max_rel = std::max(max_rel, (out[j++].cast<double>() - ref).norm() / (1.0 + ref.norm()));
+    }
+    EXPECT_LT(max_rel, 1.5e-7) << "identity extrinsic " << identity;  // float rounding
+  }
+  std::vector<Eigen::Vector3f> out(5);
+  EXPECT_EQ(deskew_to_end(pts, ScanTrajectory{}, x, out), pts.size());  // no trajectory
+  EXPECT_TRUE(out.empty());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SO(3)/S² identities and the state ⊞/⊟ against their definitions and finite differences.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -47,6 +48,56 @@ TEST(So3, ExpLogRoundTripIncludingSmallAndNearPi) {
   const Eigen::Vector3d l = so3::log(so3::exp(pi_axis));
   EXPECT_NEAR(l.norm(), M_PI, 1e-9);
   EXPECT_NEAR(std::abs(l.normalized().dot(pi_axis.normalized())), 1.0, 1e-9);
+}
+
+// Reference for the Rodrigues coefficients: their Taylor series summed in long double to
+// θ²⁰ (closed forms in any precision lose digits to the 1 − cos cancellation at small angles).
+so3::ExpCoefficients reference_coefficients(double angle2) {
+  long double a = 0, b = 0, term_a = 1, term_b = 0.5L;  // x^k/(2k+1)!, x^k/(2k+2)!
+  const long double x = angle2;
+  for (int k = 0; k <= 10; ++k) {
+    a += term_a;
+    b += term_b;
+    term_a *= -x / ((2.0L * k + 2) * (2.0L * k + 3));
+    term_b *= -x / ((2.0L * k + 3) * (2.0L * k + 4));
+  }
+  return {static_cast<double>(a), static_cast<double>(b)};
+}
+
+TEST(So3, SeriesCoefficientsExactToRoundOffBelowThreshold) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, so3::kExpSeriesAngle);
+  std::vector<double> angles = {
+      0.0, 1e-300, 1e-9, 1e-5, 1e-3, 0.01, std::nextafter(so3::kExpSeriesAngle, 0.0)};
+  for (int i = 0; i < 2000; ++i) angles.push_back(u(rng));
+  for (double th : angles) {
+    const so3::ExpCoefficients c = so3::exp_coefficients(th * th);
+    const so3::ExpCoefficients ref = reference_coefficients(th * th);
+    EXPECT_LE(std::abs(c.a - ref.a), 2e-16 * ref.a) << th;
+    EXPECT_LE(std::abs(c.b - ref.b), 2e-16 * ref.b) << th;
+  }
+  // Above the threshold the closed form; continuous across it (to the closed form's rounding).
+  const double t = so3::kExpSeriesAngle;
+  const so3::ExpCoefficients below = so3::exp_coefficients(std::nextafter(t * t, 0.0));
+  const so3::ExpCoefficients above = so3::exp_coefficients(t * t);
+  EXPECT_NEAR(below.a, above.a, 1e-15);
+  EXPECT_NEAR(below.b, above.b, 1e-13);
+  EXPECT_DOUBLE_EQ(so3::exp_coefficients(1.0).a, std::sin(1.0));
+  EXPECT_DOUBLE_EQ(so3::exp_coefficients(1.0).b, 1.0 - std::cos(1.0));
+}
+
+TEST(So3, ExpApplyEqualsExpMatrixTimesVector) {
+  std::mt19937 rng(5);
+  for (double scale : {0.0, 1e-12, 1e-6, 1e-3, 5e-3, 0.02, 0.05, 0.3, 3.0}) {
+    for (int i = 0; i < 200; ++i) {
+      Eigen::Vector3d th = random_vec(rng, scale);
+      const Eigen::Vector3d v = random_vec(rng, 1.0).normalized();
+      const Eigen::Vector3d direct = so3::exp(th) * v;
+      EXPECT_LT((so3::exp_apply(th, v) - direct).norm(), 1e-15) << "scale " << scale;
+    }
+  }
+  const Eigen::Vector3d v(0.3, -2.0, 7.0);
+  EXPECT_EQ(so3::exp_apply(Eigen::Vector3d::Zero(), v), v);  // the identity is exact
 }
 
 TEST(So3, RightAndLeftJacobiansMatchFiniteDifferences) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -27,15 +28,11 @@ PreprocessStats Preprocessor::process(const LidarScan& in, LidarScan& out) const
   st.input = static_cast<int64_t>(in.points.size());
   out.points.clear();
   out.points.reserve(in.points.size() / static_cast<size_t>(params_.point_filter_num) + 1);
-  out.start_ns = in.start_ns;
-  out.end_ns = in.end_ns;
-  if (!in.points.empty()) {
-    const auto [lo, hi] = std::minmax_element(
-        in.points.begin(), in.points.end(),
-        [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; });
-    out.start_ns = lo->t_ns;
-    out.end_ns = hi->t_ns;
-  }
+  // One pass: the time extent of all input points and the output's sortedness come with the
+  // filter instead of separate sweeps.
+  int64_t t_min = std::numeric_limits<int64_t>::max();
+  int64_t t_max = std::numeric_limits<int64_t>::min();
+  bool sorted = true;
 
   const bool livox = params_.lidar_type == LidarType::kLivox;
   const double blind2 = params_.blind_m * params_.blind_m;
@@ -43,6 +40,8 @@ PreprocessStats Preprocessor::process(const LidarScan& in, LidarScan& out) const
   const LidarPoint* previous = nullptr;  // previous input point (any validity): duplicate test
   int64_t valid = 0;                     // points past line/tag, for decimation
   for (const LidarPoint& p : in.points) {
+    t_min = std::min(t_min, p.t_ns);
+    t_max = std::max(t_max, p.t_ns);
     const LidarPoint* before = previous;
     previous = &p;
     if (!(std::abs(p.x_m) <= lim && std::abs(p.y_m) <= lim && std::abs(p.z_m) <= lim)) {
@@ -68,10 +67,12 @@ PreprocessStats Preprocessor::process(const LidarScan& in, LidarScan& out) const
       ++st.blind;
       continue;
     }
+    sorted = sorted && (out.points.empty() || out.points.back().t_ns <= p.t_ns);
     out.points.push_back(p);
   }
-  if (!std::is_sorted(out.points.begin(), out.points.end(),
-                      [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; })) {
+  out.start_ns = in.points.empty() ? in.start_ns : t_min;
+  out.end_ns = in.points.empty() ? in.end_ns : t_max;
+  if (!sorted) {
     std::stable_sort(out.points.begin(), out.points.end(),
                      [](const LidarPoint& a, const LidarPoint& b) { return a.t_ns < b.t_ns; });
   }

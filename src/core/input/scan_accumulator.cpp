@@ -94,29 +94,42 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
   ++stats_.packets_in;
   // Keep only points whose time is plausible for this packet: a corrupt offset must not stretch
   // the scan by seconds (the reference accumulator clamps such offsets to 4.29 s instead).
-  LidarPacket packet;
-  packet.stamp_ns = packet_in.stamp_ns;
-  packet.points.reserve(packet_in.points.size());
   const int64_t lo = packet_in.stamp_ns - params_.max_packet_span_ns;
   const int64_t hi = packet_in.stamp_ns + params_.max_packet_span_ns;
+  std::size_t bad_count = 0;
+  bool sorted = true;
+  int64_t previous_ns = std::numeric_limits<int64_t>::min();
   for (const LidarPoint& p : packet_in.points) {
-    if (p.t_ns >= lo && p.t_ns <= hi) packet.points.push_back(p);
+    if (p.t_ns < lo || p.t_ns > hi) {
+      ++bad_count;
+      continue;
+    }
+    sorted = sorted && p.t_ns >= previous_ns;
+    previous_ns = p.t_ns;
   }
-  const auto bad = static_cast<int64_t>(packet_in.points.size() - packet.points.size());
+  // A clean, sorted packet (the normal case) is read in place; only a packet that needs
+  // filtering or sorting is copied, into a reused buffer.
+  std::span<const LidarPoint> points = packet_in.points;
+  if (bad_count > 0 || !sorted) {
+    filtered_.clear();
+    for (const LidarPoint& p : packet_in.points) {
+      if (p.t_ns >= lo && p.t_ns <= hi) filtered_.push_back(p);
+    }
+    if (!sorted) std::stable_sort(filtered_.begin(), filtered_.end(), by_time);
+    points = filtered_;
+  }
+  const auto bad = static_cast<int64_t>(bad_count);
   if (bad > 0) {
     stats_.bad_time_points += bad;
     event(AccumulatorEvent::Kind::kBadPointTimes, packet_in.stamp_ns, bad);
   }
-  if (packet.points.empty()) {
+  if (points.empty()) {
     ++stats_.empty_packets;
     event(AccumulatorEvent::Kind::kEmptyPacket, packet_in.stamp_ns, 0);
     return;
   }
-  if (!std::is_sorted(packet.points.begin(), packet.points.end(), by_time)) {
-    std::stable_sort(packet.points.begin(), packet.points.end(), by_time);
-  }
-  const PacketKey key{packet.points.front().t_ns, packet.points.back().t_ns, packet.points.size(),
-                      fingerprint(packet.points.front(), packet.points.back())};
+  const PacketKey key{points.front().t_ns, points.back().t_ns, points.size(),
+                      fingerprint(points.front(), points.back())};
 
   if (is_recent_duplicate(key)) {
     ++stats_.duplicate_packets;
@@ -131,7 +144,7 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
       ++stats_.clock_jumps_backward;
       event(AccumulatorEvent::Kind::kClockJumpBackward, key.first_ns, back_ns);
       reset(out);
-      add_valid(std::move(packet), key, out);
+      add_valid(points, key, out);
       return;
     }
     // Small backward step: a straggler, unless several consecutive packets agree on a new,
@@ -139,7 +152,7 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
     if (!behind_.empty() && key.first_ns < behind_.back().key.last_ns) {
       drop_behind();
     }
-    behind_.push_back({std::move(packet), key});
+    behind_.push_back({std::vector<LidarPoint>(points.begin(), points.end()), key});
     if (static_cast<int>(behind_.size()) >= params_.backward_confirm_packets) {
       ++stats_.clock_jumps_backward;
       event(AccumulatorEvent::Kind::kClockJumpBackward, behind_.front().key.first_ns,
@@ -147,7 +160,7 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
       std::vector<Pending> replay;
       replay.swap(behind_);
       reset(out);
-      for (Pending& p : replay) add_valid(std::move(p.packet), p.key, out);
+      for (const Pending& p : replay) add_valid(p.points, p.key, out);
     }
     return;
   }
@@ -159,10 +172,10 @@ void ScanAccumulator::add(const LidarPacket& packet_in, std::vector<AssembledSca
     event(AccumulatorEvent::Kind::kClockJumpForward, key.first_ns, key.first_ns - last_.last_ns);
     reset(out);
   }
-  add_valid(std::move(packet), key, out);
+  add_valid(points, key, out);
 }
 
-void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
+void ScanAccumulator::add_valid(std::span<const LidarPoint> points, const PacketKey& key,
                                 std::vector<AssembledScan>& out) {
   remember(key);
   const bool pass_through = params_.mode == AccumulationMode::kPassThrough ||
@@ -190,13 +203,13 @@ void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
     s.flags = kScanPassThrough | (hole_ns > 0 ? kScanGap : kScanNone);
     s.missing_ns = 0;  // the hole lies before the scan, not inside it
     s.packets = 1;
-    if (static_cast<int64_t>(packet.points.size()) > params_.max_points_per_scan) {
-      packet.points.resize(static_cast<size_t>(params_.max_points_per_scan));
+    if (static_cast<int64_t>(points.size()) > params_.max_points_per_scan) {
+      points = points.first(static_cast<size_t>(params_.max_points_per_scan));
       s.flags |= kScanTruncated;
       ++stats_.overflow_packets;
       event(AccumulatorEvent::Kind::kScanOverflow, key.first_ns, 0);
     }
-    s.scan.points = std::move(packet.points);
+    s.scan.points.assign(points.begin(), points.end());
     s.scan.start_ns = s.scan.points.front().t_ns;
     s.scan.end_ns = s.scan.points.back().t_ns;
     if (reset_pending_flag_) s.flags |= kScanAfterReset;
@@ -248,7 +261,7 @@ void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
     }
   }
   const auto have = static_cast<int64_t>(current_.scan.points.size());
-  if (have + static_cast<int64_t>(packet.points.size()) > params_.max_points_per_scan) {
+  if (have + static_cast<int64_t>(points.size()) > params_.max_points_per_scan) {
     current_.flags |= kScanTruncated;
     ++stats_.overflow_packets;
     event(AccumulatorEvent::Kind::kScanOverflow, key.first_ns, 0);
@@ -257,8 +270,8 @@ void ScanAccumulator::add_valid(LidarPacket&& packet, const PacketKey& key,
   ++stats_.packets_used;
   ++current_.packets;
   auto& pts = current_.scan.points;
-  pts.insert(pts.end(), std::make_move_iterator(packet.points.begin()),
-             std::make_move_iterator(packet.points.end()));
+  if (pts.empty()) pts.reserve(scan_capacity_hint_);  // one allocation per scan, not log2(n)
+  pts.insert(pts.end(), points.begin(), points.end());
   if (key.last_ns >= current_.window_end_ns - params_.close_tolerance_ns) close_window(out);
 }
 
@@ -275,6 +288,9 @@ void ScanAccumulator::close_window(std::vector<AssembledScan>& out) {
     std::stable_sort(pts.begin(), pts.end(), by_time);
   s.scan.start_ns = pts.front().t_ns;
   s.scan.end_ns = pts.back().t_ns;
+  // Next window: room for this one's size plus a margin (bounded by the scan size limit).
+  scan_capacity_hint_ =
+      std::min(pts.size() + pts.size() / 4, static_cast<size_t>(params_.max_points_per_scan));
   const double covered = static_cast<double>(s.scan.end_ns - s.scan.start_ns);
   if (covered < params_.short_fraction * static_cast<double>(params_.window_ns)) {
     s.flags |= kScanShort;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "core/sensor_types.hpp"
@@ -129,13 +130,14 @@ class ScanAccumulator {
     friend bool operator==(const PacketKey&, const PacketKey&) = default;
   };
   struct Pending {  // packet that looked out of order, kept until a backward jump is confirmed
-    LidarPacket packet;
+    std::vector<LidarPoint> points;  // time-filtered and sorted
     PacketKey key;
   };
 
   static constexpr int64_t kNoWindow = std::numeric_limits<int64_t>::min();
 
-  void add_valid(LidarPacket&& packet, const PacketKey& key, std::vector<AssembledScan>& out);
+  void add_valid(std::span<const LidarPoint> points, const PacketKey& key,
+                 std::vector<AssembledScan>& out);
   void close_window(std::vector<AssembledScan>& out);
   void drop_behind();  // the held-back packets were stragglers: count them as out of order
   void reset(std::vector<AssembledScan>& out);
@@ -158,8 +160,10 @@ class ScanAccumulator {
   int64_t last_closed_index_ = kNoWindow;
   AssembledScan current_;
 
-  std::deque<PacketKey> recent_;  // duplicate detection ring
-  std::vector<Pending> behind_;   // candidate backward-jump packets
+  std::deque<PacketKey> recent_;      // duplicate detection ring
+  std::vector<Pending> behind_;       // candidate backward-jump packets
+  std::vector<LidarPoint> filtered_;  // a packet that needed time filtering or sorting
+  size_t scan_capacity_hint_ = 0;     // points to reserve when a window opens
 };
 
 }  // namespace frlio::core

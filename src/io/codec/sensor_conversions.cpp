@@ -25,38 +25,47 @@ core::ImuSample to_imu_sample(const msg::Imu& imu) {
 
 LidarPacketResult to_lidar_packet(const msg::CustomMsg& custom) {
   LidarPacketResult out;
-  LidarConversionReport& rep = out.report;
+  out.report = to_lidar_packet(custom, out.packet);
+  return out;
+}
+
+LidarConversionReport to_lidar_packet(const msg::CustomMsg& custom, core::LidarPacket& packet) {
+  LidarConversionReport rep;
   rep.points_in = custom.points.size();
   rep.point_num_mismatch = custom.point_num != custom.points.size();
   rep.time_field = "offset_time";
   rep.time_base = PointTimeBase::kRelative;
+  packet.points.clear();
+  packet.stamp_ns = 0;
   // timebase is u64 ns; beyond int64 it cannot be a real time.
   if (custom.timebase > static_cast<uint64_t>(INT64_MAX / 2)) {
     rep.status.error = DecodeError::kInconsistent;
     rep.status.field = "timebase";
     rep.status.problem = "timebase " + std::to_string(custom.timebase) + " ns is not a valid time";
-    return out;
+    return rep;
   }
   const auto timebase_ns = static_cast<int64_t>(custom.timebase);
-  out.packet.stamp_ns = timebase_ns;
-  out.packet.points.reserve(custom.points.size());
+  packet.stamp_ns = timebase_ns;
+  // Sized once and filled by index: a push_back per point costs a capacity check each.
+  packet.points.resize(custom.points.size());
+  core::LidarPoint* q = packet.points.data();
   for (const msg::CustomPoint& p : custom.points) {
     if (!finite_xyz(p.x, p.y, p.z)) {
       ++rep.dropped_nonfinite;
       continue;
     }
-    core::LidarPoint q;
-    q.x_m = p.x;
-    q.y_m = p.y;
-    q.z_m = p.z;
-    q.intensity = p.reflectivity;
-    q.t_ns = timebase_ns + int64_t{p.offset_time};
-    q.line = p.line;
-    q.tag = p.tag;
-    out.packet.points.push_back(q);
+    q->x_m = p.x;
+    q->y_m = p.y;
+    q->z_m = p.z;
+    q->intensity = p.reflectivity;
+    q->t_ns = timebase_ns + int64_t{p.offset_time};
+    q->line = p.line;
+    q->tag = p.tag;
+    ++q;
   }
-  rep.points_out = out.packet.points.size();
-  return out;
+  packet.points.resize(static_cast<std::size_t>(q - packet.points.data()));
+  rep.points_out = packet.points.size();
+  return rep;
 }
 
 LidarPacketResult to_lidar_packet(const msg::PointCloud2& cloud, const PointTimePolicy& policy) {

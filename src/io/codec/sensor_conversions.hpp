@@ -40,6 +40,9 @@ struct LidarPacketResult {
 /// Livox CustomMsg -> packet: stamp = timebase, point t = timebase + offset_time,
 /// intensity = reflectivity, line and tag copied. NaN/Inf points dropped and counted.
 LidarPacketResult to_lidar_packet(const msg::CustomMsg& custom);
+/// The same conversion into `packet`, reusing its point buffer (allocation-free once warm). On a
+/// not-ok report the packet holds no points.
+LidarConversionReport to_lidar_packet(const msg::CustomMsg& custom, core::LidarPacket& packet);
 
 /// PointCloud2 -> packet: stamp = header.stamp, point times per `policy` (see PointTimePolicy),
 /// intensity/reflectivity and ring/line when present. Invalid layouts give a not-ok report.

@@ -141,6 +141,15 @@ class WireReader {
   /// allocates (min_element_bytes: the least wire size one element can have, >= 1).
   bool read_count(uint32_t& n, std::size_t min_element_bytes, std::string_view field = {});
 
+  /// The next n bytes when the reader is ok and they are all there, else nullptr. Neither
+  /// advances nor records a failure: bulk fast paths peek, then advance() or fall back to the
+  /// checked reads (which report the exact failure).
+  [[nodiscard]] const uint8_t* peek(std::size_t n) const {
+    return ok() && n <= remaining() ? bytes_.data() + pos_ : nullptr;
+  }
+  /// Skips n bytes that peek(n) returned.
+  void advance(std::size_t n) { pos_ += n; }
+
   /// Records a failure at the current offset (the first one wins) and returns false.
   bool fail(DecodeError error, std::string_view field, std::string problem);
   /// Fails with kTrailingBytes if more than max_trailing bytes are left unread.

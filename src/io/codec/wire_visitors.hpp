@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstring>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -113,7 +115,8 @@ class EncodeVisitor {
 template <Dialect D>
 class DecodeVisitor {
  public:
-  explicit DecodeVisitor(WireReader& r) : r_(r) {}
+  /// bulk_points = false forces the per-field path everywhere (tests compare the two).
+  explicit DecodeVisitor(WireReader& r, bool bulk_points = true) : r_(r), bulk_(bulk_points) {}
 
   template <class T>
   void operator()(const char* name, T& v) {
@@ -144,6 +147,8 @@ class DecodeVisitor {
       v.resize(n);
       if constexpr (std::is_arithmetic_v<E> && !std::is_same_v<E, bool>) {
         check(r_.read_array(v.data(), n));
+      } else if constexpr (std::is_same_v<E, msg::CustomPoint>) {
+        if (!decode_custom_points(v.data(), n)) decode_elements(v.data(), n);
       } else {
         decode_elements(v.data(), n);
       }
@@ -174,6 +179,42 @@ class DecodeVisitor {
       pop();
     }
   }
+  // Livox points are most of a replay's decode time. When the whole sequence is there in host
+  // byte order, one loop copies it (CDR and host structs even share the 20-byte stride: one
+  // memcpy). Otherwise the checked per-field path runs and names the failing element, so errors
+  // are unchanged. The values are the same either way (tests/io/codec: fast equals generic).
+  bool decode_custom_points(msg::CustomPoint* data, std::size_t n) {
+    constexpr std::size_t kPacked = 19;  // u32 offset_time, 3 × f32, 3 × u8
+    const WireLayout& layout = r_.layout();
+    if (!bulk_ || n == 0 || !host_matches(layout.endian)) return false;
+    if (layout.aligned && ((r_.offset() - layout.origin) & 3u) != 0) return false;
+    const std::size_t stride = layout.aligned ? 20 : kPacked;  // CDR pads to the next u32
+    const std::size_t bytes = stride * (n - 1) + kPacked;
+    const uint8_t* p = r_.peek(bytes);
+    if (p == nullptr) return false;
+    if (stride == sizeof(msg::CustomPoint) && kHostCustomPointIsWireLayout) {
+      std::memcpy(static_cast<void*>(data), p, bytes);
+    } else {
+      for (std::size_t i = 0; i < n; ++i, p += stride) {
+        msg::CustomPoint& c = data[i];
+        std::memcpy(&c.offset_time, p, 4);
+        std::memcpy(&c.x, p + 4, 4);
+        std::memcpy(&c.y, p + 8, 4);
+        std::memcpy(&c.z, p + 12, 4);
+        c.reflectivity = p[16];
+        c.tag = p[17];
+        c.line = p[18];
+      }
+    }
+    r_.advance(bytes);
+    return true;
+  }
+  static constexpr bool kHostCustomPointIsWireLayout =
+      sizeof(msg::CustomPoint) == 20 && offsetof(msg::CustomPoint, x) == 4 &&
+      offsetof(msg::CustomPoint, y) == 8 && offsetof(msg::CustomPoint, z) == 12 &&
+      offsetof(msg::CustomPoint, reflectivity) == 16 && offsetof(msg::CustomPoint, tag) == 17 &&
+      offsetof(msg::CustomPoint, line) == 18;
+
   bool check(bool good) {
     if (!good && failed_path_.empty()) {
       for (int i = 0; i < depth_ && i < kMaxDepth; ++i) {
@@ -201,6 +242,7 @@ class DecodeVisitor {
   };
   static constexpr int kMaxDepth = 16;
   WireReader& r_;
+  bool bulk_ = true;
   PathEntry path_[kMaxDepth]{};
   int depth_ = 0;
   std::string failed_path_;

@@ -2,6 +2,7 @@
 frlio_add_gtest(frlio_io_codec_tests
   SOURCES
     test_cdr.cpp
+    test_custom_points_bulk.cpp
     test_ros1.cpp
     test_message_definitions.cpp
     test_point_cloud2_access.cpp
