@@ -15,5 +15,7 @@ frlio_add_library(frlio_core
     point_to_plane.cpp
     iterated_update.cpp
     scan_registration.cpp
+    surface_memory.cpp
+    point_budget.cpp
     estimator.cpp
   PUBLIC_DEPS Eigen3::Eigen frlio_map)

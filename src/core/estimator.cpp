@@ -9,7 +9,9 @@
 #include <time.h>
 
 #include "core/imu_init.hpp"
+#include "core/point_budget.hpp"
 #include "core/scan_registration.hpp"
+#include "core/surface_memory.hpp"
 #include "core/scan_trajectory.hpp"
 #include "core/voxel_filter.hpp"
 #include "map/ikd_tree.hpp"
@@ -99,7 +101,10 @@ const EstimatorParams& checked(const EstimatorParams& p) {
 
 struct Estimator::Impl {
   explicit Impl(const EstimatorParams& p)
-      : params(checked(p)), tree(tree_params(p)), local_map(local_map_params(p)) {
+      : params(checked(p)),
+        tree(tree_params(p)),
+        local_map(local_map_params(p)),
+        surfaces(p.surface_memory_cell_m) {
     insertion.voxel_m = static_cast<float>(p.filter_size_map_m);
     insertion.num_match_points = p.num_neighbors;
   }
@@ -124,7 +129,12 @@ struct Estimator::Impl {
   ScanTrajectory trajectory;
   std::vector<Eigen::Vector3f> deskewed;  // LiDAR frame at scan end
   std::vector<Eigen::Vector3f> down;      // voxel-filtered, LiDAR frame
-  std::vector<Eigen::Vector3f> down_world;
+  std::vector<Eigen::Vector3f> chosen;    // of those, the points within the budget
+  std::vector<uint32_t> chosen_index;
+  std::vector<Eigen::Vector3f> down_world;  // `chosen` in the world (the map's input)
+  SurfaceMemory surfaces;
+  PointBudget budget;
+  Eigen::Vector3d weak_axis = Eigen::Vector3d::Zero();  // of the last registration
   RegistrationWorkspace registration;
   VoxelFilter voxel;
   map::MapInsertionPlan plan;
@@ -136,6 +146,8 @@ struct Estimator::Impl {
   void update(ScanResult& out);
   void insert_into_map(int64_t t_ns);
   void transform_down(const NavState& s);
+  void choose_points(ScanResult& out);
+  void remember_surfaces();
   void register_points(ScanResult& out) const;
 };
 
@@ -231,11 +243,40 @@ bool Estimator::Impl::propagate_to(int64_t end_ns, bool& gap) {
 }
 
 void Estimator::Impl::transform_down(const NavState& s) {
-  down_world.resize(down.size());
+  down_world.resize(chosen.size());
   const Eigen::Matrix3d R_w_l = s.R_w_i * s.R_i_l;
   const Eigen::Vector3d t_w_l = s.R_w_i * s.t_i_l + s.p_w_i;
-  for (std::size_t i = 0; i < down.size(); ++i) {
-    down_world[i] = (R_w_l * down[i].cast<double>() + t_w_l).cast<float>();
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    down_world[i] = (R_w_l * chosen[i].cast<double>() + t_w_l).cast<float>();
+  }
+}
+
+// The budget picks from `down` at the prior pose; without one, every point is chosen.
+void Estimator::Impl::choose_points(ScanResult& out) {
+  if (params.max_registration_points <= 0) {
+    chosen = down;
+  } else {
+    const Eigen::Matrix3d R_w_l = x.R_w_i * x.R_i_l;
+    const Eigen::Vector3d t_w_l = x.R_w_i * x.t_i_l + x.p_w_i;
+    budget.select(down, R_w_l, t_w_l, surfaces, weak_axis, params.max_registration_points,
+                  kFacingCos, chosen_index);
+    chosen.resize(chosen_index.size());
+    for (std::size_t i = 0; i < chosen_index.size(); ++i) chosen[i] = down[chosen_index[i]];
+  }
+  out.registration_points = static_cast<int>(chosen.size());
+}
+
+// What this scan's registration found about the surfaces, at the posterior (down_world).
+void Estimator::Impl::remember_surfaces() {
+  if (params.max_registration_points <= 0) return;
+  surfaces.begin_scan(weak_axis);
+  const RegistrationWorkspace& ws = registration;
+  for (std::size_t i = 0; i < down_world.size(); ++i) {
+    if (ws.plane_ok[i] != 0) {
+      surfaces.remember_plane(down_world[i], ws.planes[i].n);
+    } else {
+      surfaces.remember_no_plane(down_world[i]);
+    }
   }
 }
 
@@ -249,7 +290,8 @@ void Estimator::Impl::register_points(ScanResult& out) const {
 }
 
 void Estimator::Impl::update(ScanResult& out) {
-  const RegistrationOutcome r = register_scan(params, tree, down, x, P, registration);
+  const RegistrationOutcome r = register_scan(params, tree, chosen, x, P, registration);
+  if (r.updated) weak_axis = r.weak_axis_position;
   out.iterations = r.iterations;
   out.converged = r.converged;
   out.effective_points = r.effective_points;
@@ -276,6 +318,7 @@ void Estimator::Impl::insert_into_map(int64_t t_ns) {
       std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()), insertion,
       initial_phase, plan);
   map::apply_map_insertion(tree, plan);
+  remember_surfaces();
 }
 
 void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
@@ -284,6 +327,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   out.timings = {};
   out.cpu_timings = {};
   out.input_points = out.downsampled_points = out.effective_points = out.iterations = 0;
+  out.registration_points = 0;
   out.converged = false;
   out.min_eig_position = out.min_eig_rotation = out.weak_axis_information = 0.0;
   out.weak_axis_facing_points = 0;
@@ -329,6 +373,8 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   } else if (static_cast<int>(down.size()) < params.num_neighbors + 1) {
     out.status = ScanStatus::kTooFewPoints;
   } else if (!map_built) {
+    chosen = down;  // the first map takes every point
+    out.registration_points = static_cast<int>(chosen.size());
     transform_down(x);
     tree.build(down_world);
     const Eigen::Vector3d p_w_l = x.p_w_i + x.R_w_i * x.t_i_l;
@@ -344,6 +390,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     if (lm.status == map::LocalMapUpdate::Status::kMoved) {
       for (const Eigen::AlignedBox3f& box : lm.boxes_to_delete) tree.delete_box(box);
     }
+    choose_points(out);
     const Stamp t1 = Stamp::now();
     update(out);
     const Stamp t2 = Stamp::now();

@@ -55,6 +55,7 @@ struct ScanResult {
   ScanTimings cpu_timings;                       ///< thread CPU time (CLOCK_THREAD_CPUTIME_ID)
   int input_points = 0;                          ///< valid points received
   int downsampled_points = 0;                    ///< after the filter_size_surf voxel filter
+  int registration_points = 0;  ///< of those, within mapping.max_registration_points
   int effective_points = 0;                      ///< points with an accepted plane in the last pass
   int iterations = 0;                            ///< IESKF passes run
   bool converged = false;  ///< stopped on the convergence test (not on the pass limit)

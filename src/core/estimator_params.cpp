@@ -50,6 +50,15 @@ std::string EstimatorParams::validate() const {
   if (!finite_positive(laser_point_cov)) return "mapping.laser_point_cov: must be > 0";
   if (num_neighbors < 3 || num_neighbors > 16) return "mapping.num_neighbors: must be in [3, 16]";
   if (!finite_positive(max_neighbor_sq_dist_m2)) return "mapping.max_neighbor_sq_dist: must be > 0";
+  if (max_registration_points < 0 || max_registration_points > 10000000) {
+    return "mapping.max_registration_points: must be in [0, 1e7] (0: no budget)";
+  }
+  if (max_registration_points > 0 && max_registration_points < 2 * num_neighbors) {
+    return "mapping.max_registration_points: must be 0 or at least 2 x num_neighbors";
+  }
+  if (!(surface_memory_cell_m >= 0.05 && surface_memory_cell_m <= 10.0)) {
+    return "mapping.surface_memory_cell: must be in [0.05, 10] m";
+  }
   if (!finite_positive(plane_threshold_m)) return "mapping.plane_threshold: must be > 0";
   if (!finite_positive(convergence_eps)) return "mapping.convergence_eps: must be > 0";
   if (!std::isfinite(time_offset_lidar_to_imu_s) || std::abs(time_offset_lidar_to_imu_s) > 10.0) {

@@ -81,8 +81,17 @@ struct EstimatorParams {
                                          ///< cube moves within 1.5 det_range of a face)
   double laser_point_cov = 0.001;        ///< measurement variance, m²
   int num_neighbors = 5;                 ///< plane fit neighbours
+  /// Point budget per scan (0: every downsampled point, as FAST-LIO). Over it, the points where
+  /// the remembered surfaces face the weakest direction or nothing is known stay, the surplus is
+  /// thinned evenly (core/point_budget.hpp). Bounds the per-scan cost in large scenes.
+  int max_registration_points = 0;
+  double surface_memory_cell_m = 0.3;  ///< cell of the remembered surface normals
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
+  /// Weigh each point by its residual's variance: laser_point_cov × (1 + the fitted plane's own
+  /// offset variance at the point, plane_offset_variance_ratio). false: every point weighs the
+  /// same (FAST-LIO). Poorly determined fits (few, narrow or far neighbours) then count less.
+  bool plane_uncertainty = false;
   double convergence_eps = 0.001;        ///< per-component increment bound
   double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
   InitialCovarianceParams initial_cov;

@@ -33,7 +33,21 @@ bool fit_plane(std::span<const Eigen::Vector3f> points, double threshold_m, Plan
   }
   out.n = n;
   out.d = d;
+  out.c = c;
+  out.e1 = es.eigenvectors().col(1);
+  out.e2 = es.eigenvectors().col(2);
+  out.inv_scatter1 = 1.0 / es.eigenvalues()(1);  // > kMinSpread2 * k, checked above
+  out.inv_scatter2 = 1.0 / es.eigenvalues()(2);
+  out.k = static_cast<int>(k);
   return true;
+}
+
+double plane_offset_variance_ratio(const Plane& plane, const Eigen::Vector3d& p_w) {
+  const Eigen::Vector3d off = p_w - plane.c;
+  const double a1 = off.dot(plane.e1);
+  const double a2 = off.dot(plane.e2);
+  return (plane.k > 0 ? 1.0 / double(plane.k) : 0.0) + a1 * a1 * plane.inv_scatter1 +
+         a2 * a2 * plane.inv_scatter2;
 }
 
 double point_to_plane_residual(const NavState& x, const Eigen::Vector3d& p_l, const Plane& plane) {

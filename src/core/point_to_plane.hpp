@@ -13,6 +13,15 @@ namespace frlio::core {
 struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double d = 0.0;
+  // What the fit knows about its own error (first order): the centroid c of the k neighbours,
+  // the in-plane scatter directions e1, e2 and their scatter Σ((q−c)·e)², whose inverses scale
+  // the normal's tilt variance about each (docs/estimator.md §Plane uncertainty).
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();
+  double inv_scatter1 = 0.0;
+  double inv_scatter2 = 0.0;
+  int k = 0;
 };
 
 /// Fits a plane through `points` by centroid + smallest scatter eigenvector (well-conditioned
@@ -21,6 +30,11 @@ struct Plane {
 /// eigenvalue below (1 cm)² per point) or any point farther than threshold_m from the plane.
 [[nodiscard]] bool fit_plane(std::span<const Eigen::Vector3f> points, double threshold_m,
                              Plane& out);
+
+/// Variance of the fitted plane's offset at p_w, in units of one neighbour's noise variance:
+/// 1/k (centroid) + Σ_i ((p_w − c)·e_i)² / scatter_i (normal tilt). Add 1 for the query point's
+/// own noise to get the residual's variance.
+[[nodiscard]] double plane_offset_variance_ratio(const Plane& plane, const Eigen::Vector3d& p_w);
 
 /// Signed distance of the LiDAR point p_l, mapped with state x, to the plane.
 [[nodiscard]] double point_to_plane_residual(const NavState& x, const Eigen::Vector3d& p_l,

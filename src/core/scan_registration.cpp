@@ -58,7 +58,7 @@ double facing_information(const RegistrationWorkspace& ws, const Eigen::Vector3d
   for (std::size_t i = 0; i < ws.selected.size(); ++i) {
     if (ws.selected[i] == 0) continue;
     const double c = ws.planes[i].n.dot(axis);
-    if (std::abs(c) < 0.5) continue;
+    if (std::abs(c) < kFacingCos) continue;
     info += c * c;
     ++facing_points;
   }
@@ -156,12 +156,19 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
         ws.selected[i] = 0;  // out until the next neighbour search (FAST-LIO)
         continue;
       }
-      const Eigen::Matrix<double, kMeasDim, 1> h =
+      Eigen::Matrix<double, kMeasDim, 1> h =
           point_to_plane_jacobian(x, p_l, ws.planes[i].n, with_extrinsic);
+      double r_w = r;
+      if (params.plane_uncertainty) {
+        // Whitened to the common variance laser_point_cov: scale h and r by 1/sqrt(1 + ratio).
+        const double s = 1.0 / std::sqrt(1.0 + plane_offset_variance_ratio(ws.planes[i], p_w));
+        h *= s;
+        r_w *= s;
+      }
       if (with_extrinsic) {
-        sys.add(h, r);
+        sys.add(h, r_w);
       } else {
-        sys.add_pose_only(h, r);  // the extrinsic columns are zero
+        sys.add_pose_only(h, r_w);  // the extrinsic columns are zero
       }
     }
     research = false;

@@ -15,6 +15,10 @@
 
 namespace frlio::core {
 
+/// A surface faces a direction when |n·axis| reaches this (within 60°): the degeneracy measure
+/// and the point budget use the same cone.
+inline constexpr double kFacingCos = 0.5;
+
 /// Buffers reused across scans (allocation-free once warm). neighbours[i] holds the last k-NN
 /// result of point i (the map insertion policy reads it).
 struct RegistrationWorkspace {

@@ -7,8 +7,10 @@ frlio_add_gtest(frlio_core_tests
     ${_d}/imu_init_test.cpp
     ${_d}/point_to_plane_test.cpp
     ${_d}/deskew_test.cpp
+    ${_d}/voxel_filter_test.cpp
     ${_d}/registration_test.cpp
     ${_d}/neighbour_reuse_test.cpp
+    ${_d}/point_budget_test.cpp
     ${_d}/estimator_test.cpp
     ${_d}/synthetic.cpp
   LIBS frlio_core frlio_map)

@@ -75,3 +75,51 @@ TEST(PointToPlane, JacobianMatchesFiniteDifferences) {
 
 }  // namespace
 }  // namespace frlio::core
+
+namespace frlio::core {
+namespace {
+
+// The fit's own offset variance at a query point (plane_offset_variance_ratio) against Monte
+// Carlo: 8 neighbours at fixed in-plane positions, noise of σ along the normal only (the
+// formula's model), the query on the true plane off the centroid.
+TEST(PlaneFit, OffsetVarianceRatioMatchesMonteCarlo) {
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
+  const double d = -0.7;
+  const Eigen::Matrix<double, 3, 2> B = s2::tangent_basis(n);
+  const std::vector<Eigen::Vector2d> layout = {{0.0, 0.0},   {0.15, 0.02},  {-0.1, 0.12},
+                                               {0.05, -0.2}, {-0.18, -0.05}, {0.2, 0.18},
+                                               {0.1, -0.08}, {-0.05, 0.25}};
+  const double sigma = 0.01;
+  for (const Eigen::Vector2d& q_off : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.1),
+                                       Eigen::Vector2d(-0.6, 0.4)}) {
+    const Eigen::Vector3d q = -d * n + B * q_off;
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> N(0.0, sigma);
+    double sum2 = 0.0;
+    double ratio_sum = 0.0;
+    const int trials = 20000;
+    for (int t = 0; t < trials; ++t) {
+      std::vector<Eigen::Vector3f> pts;
+      for (const Eigen::Vector2d& a : layout) pts.push_back((-d * n + B * a + N(rng) * n).cast<float>());
+      Plane pl;
+      ASSERT_TRUE(fit_plane(pts, 0.1, pl));
+      const double r = pl.n.dot(q) + pl.d;
+      sum2 += r * r;
+      ratio_sum += plane_offset_variance_ratio(pl, q);
+    }
+    const double measured = sum2 / trials / (sigma * sigma);
+    const double predicted = ratio_sum / trials;
+    EXPECT_NEAR(measured / predicted, 1.0, 0.05) << "query offset " << q_off.transpose()
+                                                 << ": measured " << measured << " predicted "
+                                                 << predicted;
+  }
+  // At the centroid only the centroid term remains: 1/k.
+  std::vector<Eigen::Vector3f> pts;
+  for (const Eigen::Vector2d& a : layout) pts.push_back((-d * n + B * a).cast<float>());
+  Plane pl;
+  ASSERT_TRUE(fit_plane(pts, 0.1, pl));
+  EXPECT_NEAR(plane_offset_variance_ratio(pl, pl.c), 1.0 / 8.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace frlio::core

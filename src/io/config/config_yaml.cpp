@@ -256,8 +256,11 @@ void read_mapping(SectionReader r, FrlioConfig& c) {
   r.get("cube_side_length", e.cube_side_length_m);
   r.get("laser_point_cov", e.laser_point_cov);
   r.get("num_neighbors", e.num_neighbors);
+  r.get("max_registration_points", e.max_registration_points);
+  r.get("surface_memory_cell", e.surface_memory_cell_m);
   r.get("max_neighbor_sq_dist", e.max_neighbor_sq_dist_m2);
   r.get("plane_threshold", e.plane_threshold_m);
+  r.get("plane_uncertainty", e.plane_uncertainty);
   r.get("convergence_eps", e.convergence_eps);
   r.get("residual_gate_factor", e.residual_gate_factor);
   r.get("init_insert_time", e.init_insert_time_s);
@@ -545,8 +548,11 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("cube_side_length", number(e.cube_side_length_m), "m");
   w.kv("laser_point_cov", number(e.laser_point_cov), "m^2");
   w.kv("num_neighbors", std::to_string(e.num_neighbors));
+  w.kv("max_registration_points", std::to_string(e.max_registration_points));
+  w.kv("surface_memory_cell", number(e.surface_memory_cell_m));
   w.kv("max_neighbor_sq_dist", number(e.max_neighbor_sq_dist_m2), "m^2");
   w.kv("plane_threshold", number(e.plane_threshold_m), "m");
+  w.kv("plane_uncertainty", boolean(e.plane_uncertainty));
   w.kv("convergence_eps", number(e.convergence_eps));
   w.kv("residual_gate_factor", number(e.residual_gate_factor));
   w.kv("init_insert_time", number(e.init_insert_time_s), "s");
