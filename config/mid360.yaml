@@ -37,6 +37,16 @@ mapping:
   # information on the arena's weakly observed vertical axis (ideal sensors: ~22); the estimate
   # then wanders in z. 8 points cut that to ~44 and halve the arena's error (docs/RESULTS.md).
   num_neighbors: 8
+  # Each point weighs by its residual's variance: its own noise plus the fitted plane's error at
+  # it (few, narrow or far neighbours: more). Poor fits on posts and small faces count less.
+  plane_uncertainty: true
+  # Point budget per scan: over it, points where the remembered surfaces face the weakest
+  # direction (or nothing is known yet) stay and the surplus is thinned evenly. ~3 000 points per
+  # arena scan -> 1 200: ~2.5x less k-NN, accuracy unchanged (docs/RESULTS.md); bounds a large hall.
+  max_registration_points: 1200
+  surface_memory_cell: 0.3         # m, cell of the remembered surface normals
+  point_budget_warmup: 1.0         # s after the map is built (every point until then); the
+                                   # budget is also off while extrinsic_est_en is true
   # Degeneracy flag (status degraded): the surfaces facing the least constrained direction
   # (within 60°) give less than this sum of (n·axis)², about that many points squarely facing it.
   # Measured: corridor axis max 1.7, closed arena min 2.2 (the arena's z is weak: Mid-360 FoV).

@@ -146,7 +146,7 @@ struct Estimator::Impl {
   void update(ScanResult& out);
   void insert_into_map(int64_t t_ns);
   void transform_down(const NavState& s);
-  void choose_points(ScanResult& out);
+  void choose_points(int64_t t_ns, ScanResult& out);
   void remember_surfaces();
   void register_points(ScanResult& out) const;
 };
@@ -252,8 +252,12 @@ void Estimator::Impl::transform_down(const NavState& s) {
 }
 
 // The budget picks from `down` at the prior pose; without one, every point is chosen.
-void Estimator::Impl::choose_points(ScanResult& out) {
-  if (params.max_registration_points <= 0) {
+void Estimator::Impl::choose_points(int64_t t_ns, ScanResult& out) {
+  const bool warming_up = 1e-9 * double(t_ns - map_built_t_ns) < params.point_budget_warmup_s;
+  // Online extrinsic estimation sees the lever arm through every point's small rotation
+  // residuals: the surplus is information there, so the budget applies to a fixed mount only.
+  const bool calibrating = params.extrinsic.estimate_online;
+  if (params.max_registration_points <= 0 || warming_up || calibrating) {
     chosen = down;
   } else {
     const Eigen::Matrix3d R_w_l = x.R_w_i * x.R_i_l;
@@ -390,7 +394,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     if (lm.status == map::LocalMapUpdate::Status::kMoved) {
       for (const Eigen::AlignedBox3f& box : lm.boxes_to_delete) tree.delete_box(box);
     }
-    choose_points(out);
+    choose_points(scan.end_ns, out);
     const Stamp t1 = Stamp::now();
     update(out);
     const Stamp t2 = Stamp::now();

@@ -56,6 +56,9 @@ std::string EstimatorParams::validate() const {
   if (max_registration_points > 0 && max_registration_points < 2 * num_neighbors) {
     return "mapping.max_registration_points: must be 0 or at least 2 x num_neighbors";
   }
+  if (!(point_budget_warmup_s >= 0.0 && point_budget_warmup_s <= 3600.0)) {
+    return "mapping.point_budget_warmup: must be in [0, 3600] s";
+  }
   if (!(surface_memory_cell_m >= 0.05 && surface_memory_cell_m <= 10.0)) {
     return "mapping.surface_memory_cell: must be in [0.05, 10] m";
   }

@@ -85,6 +85,9 @@ struct EstimatorParams {
   /// the remembered surfaces face the weakest direction or nothing is known stay, the surplus is
   /// thinned evenly (core/point_budget.hpp). Bounds the per-scan cost in large scenes.
   int max_registration_points = 0;
+  /// The budget starts this long after the map is built: until then every point registers and
+  /// enters the map, while the young map fills in and the filter converges from its prior.
+  double point_budget_warmup_s = 1.0;
   double surface_memory_cell_m = 0.3;  ///< cell of the remembered surface normals
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
