@@ -74,13 +74,13 @@ struct EstimatorParams {
   InitParams init;
   int max_iteration = 3;  ///< mapping.max_iteration (passes = max_iteration + 1)
   VoxelRepresentative scan_voxel = VoxelRepresentative::kNearestToCentre;
-  double filter_size_surf_m = 0.5;       ///< mapping.filter_size_surf (scan voxel)
-  double filter_size_map_m = 0.5;        ///< mapping.filter_size_map (map voxel)
-  double det_range_m = 40.0;             ///< mapping.det_range
-  double cube_side_length_m = 200.0;     ///< mapping.cube_side_length (must be > 3 det_range; the
-                                         ///< cube moves within 1.5 det_range of a face)
-  double laser_point_cov = 0.001;        ///< measurement variance, m²
-  int num_neighbors = 5;                 ///< plane fit neighbours
+  double filter_size_surf_m = 0.5;    ///< mapping.filter_size_surf (scan voxel)
+  double filter_size_map_m = 0.5;     ///< mapping.filter_size_map (map voxel)
+  double det_range_m = 40.0;          ///< mapping.det_range
+  double cube_side_length_m = 200.0;  ///< mapping.cube_side_length (must be > 3 det_range; the
+                                      ///< cube moves within 1.5 det_range of a face)
+  double laser_point_cov = 0.001;     ///< measurement variance, m²
+  int num_neighbors = 5;              ///< plane fit neighbours
   /// Point budget per scan (0: every downsampled point, as FAST-LIO). Over it, the points where
   /// the remembered surfaces face the weakest direction or nothing is known stay, the surplus is
   /// thinned evenly (core/point_budget.hpp). Bounds the per-scan cost in large scenes.
@@ -88,14 +88,14 @@ struct EstimatorParams {
   /// The budget starts this long after the map is built: until then every point registers and
   /// enters the map, while the young map fills in and the filter converges from its prior.
   double point_budget_warmup_s = 1.0;
-  double surface_memory_cell_m = 0.3;  ///< cell of the remembered surface normals
+  double surface_memory_cell_m = 0.3;    ///< cell of the remembered surface normals
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
   /// Weigh each point by its residual's variance: laser_point_cov × (1 + the fitted plane's own
   /// offset variance at the point, plane_offset_variance_ratio). false: every point weighs the
   /// same (FAST-LIO). Poorly determined fits (few, narrow or far neighbours) then count less.
   bool plane_uncertainty = false;
-  double convergence_eps = 0.001;        ///< per-component increment bound
+  double convergence_eps = 0.001;           ///< per-component increment bound
   double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
   InitialCovarianceParams initial_cov;
   /// Point accepted if |r| < residual_gate_factor·sqrt(range): FAST-LIO's 1 − 0.9|r|/√range > 0.9

@@ -7,7 +7,7 @@
 namespace frlio::core {
 namespace {
 
-constexpr int kProbes = 8;               // slots looked at per key (then the oldest is evicted)
+constexpr int kProbes = 8;                // slots looked at per key (then the oldest is evicted)
 constexpr int64_t kAxisOffset = 1 << 20;  // 21 bits per axis: ±2^20 cells
 constexpr uint64_t kAxisMask = (uint64_t{1} << 21) - 1;
 
@@ -43,39 +43,62 @@ std::optional<uint64_t> SurfaceMemory::key_of(const Eigen::Vector3f& p_w) const 
 void SurfaceMemory::begin_scan(const Eigen::Vector3d& axis) {
   ++scan_;
   const Eigen::Vector3f a = axis.cast<float>();
-  axis_ = a.allFinite() && a.norm() > 0.5f ? Eigen::Vector3f(a.normalized())
-                                           : Eigen::Vector3f::UnitZ();
+  axis_ =
+      a.allFinite() && a.norm() > 0.5f ? Eigen::Vector3f(a.normalized()) : Eigen::Vector3f::UnitZ();
 }
 
 SurfaceMemory::Slot* SurfaceMemory::slot_for_write(uint64_t key) {
   const uint64_t start = hash(key) >> shift_;
   Slot* victim = nullptr;
+  int victim_age = -1;
   for (int i = 0; i < kProbes; ++i) {
     Slot& s = slots_[(start + uint64_t(i)) & mask_];
     if (s.key == key) return &s;
-    if (s.key == 0) {
-      if (victim == nullptr || victim->key != 0) victim = &s;
-      continue;
+    // An empty slot is the best victim, then the one least recently written (age modulo 2^16).
+    const int age = s.key == 0 ? 1 << 17 : static_cast<uint16_t>(scan_ - s.scan);
+    if (age > victim_age) {
+      victim = &s;
+      victim_age = age;
     }
-    if (victim == nullptr || (victim->key != 0 && s.scan < victim->scan)) victim = &s;
   }
   *victim = Slot{};
   victim->key = key;
   return victim;
 }
 
+namespace {
+
+std::array<int16_t, 3> pack_normal(const Eigen::Vector3f& n) {
+  std::array<int16_t, 3> q{};
+  for (int a = 0; a < 3; ++a) q[a] = static_cast<int16_t>(std::lround(32767.0f * n[a]));
+  return q;
+}
+
+Eigen::Vector3f unpack_normal(const std::array<int16_t, 3>& q) {
+  return Eigen::Vector3f(float(q[0]), float(q[1]), float(q[2])) / 32767.0f;
+}
+
+bool is_plane(const std::array<int16_t, 3>& q) {
+  return q[0] != 0 || q[1] != 0 || q[2] != 0;
+}
+
+}  // namespace
+
 void SurfaceMemory::write(const Eigen::Vector3f& p_w, CellKind kind, const Eigen::Vector3f& n_w) {
   const std::optional<uint64_t> key = key_of(p_w);
   if (!key) return;
   Slot& s = *slot_for_write(*key);
-  if (s.scan == scan_ && s.cell.kind == CellKind::kPlane) {
+  const std::array<int16_t, 3> q =
+      kind == CellKind::kPlane ? pack_normal(n_w) : std::array<int16_t, 3>{};
+  if (s.scan == scan_ && is_plane(s.normal)) {
     // Within one scan a plane beats no plane, and the normal facing the axis beats the others.
-    if (kind != CellKind::kPlane) return;
-    if (std::abs(n_w.dot(axis_)) <= std::abs(s.cell.normal.dot(axis_))) return;
+    if (!is_plane(q)) return;
+    if (std::abs(unpack_normal(q).dot(axis_)) <= std::abs(unpack_normal(s.normal).dot(axis_))) {
+      return;
+    }
   }
   s.scan = scan_;
-  s.cell.kind = kind;
-  s.cell.normal = n_w;
+  s.normal = q;
 }
 
 void SurfaceMemory::remember_plane(const Eigen::Vector3f& p_w, const Eigen::Vector3d& n_w) {
@@ -94,7 +117,11 @@ SurfaceMemory::Cell SurfaceMemory::lookup(const Eigen::Vector3f& p_w) const {
   const uint64_t start = hash(*key) >> shift_;
   for (int i = 0; i < kProbes; ++i) {
     const Slot& s = slots_[(start + uint64_t(i)) & mask_];
-    if (s.key == *key) return s.cell;
+    if (s.key == *key) {
+      if (!is_plane(s.normal)) return {CellKind::kNoPlane, Eigen::Vector3f::Zero()};
+      return {CellKind::kPlane, unpack_normal(s.normal)};
+    }
+    if (s.key == 0) break;  // slots only ever fill: the key is not further on
   }
   return {};
 }

@@ -1,9 +1,11 @@
 // What the last registrations learnt about the surfaces around the sensor: per world cell, the
 // normal of a plane fused there (or that no plane could be fitted). Read before the next scan's
 // k-NN to tell which points can only repeat information the filter already has in plenty
-// (docs/estimator.md §Point budget). A fixed-size cache: memory never grows with the flight.
+// (docs/estimator.md §Point budget). A fixed-size cache (256 KiB by default): memory never grows
+// with the flight.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -23,7 +25,7 @@ class SurfaceMemory {
   };
 
   /// cell_m: cell side; capacity_log2: 2^capacity_log2 slots (the cache's fixed size).
-  explicit SurfaceMemory(double cell_m = 0.3, int capacity_log2 = 15);
+  explicit SurfaceMemory(double cell_m = 0.3, int capacity_log2 = 14);
 
   /// Starts recording one scan: a cell written again within the same scan keeps the normal that
   /// faces `axis` best (so a cell holding a wall and a ledge remembers the ledge).
@@ -43,10 +45,12 @@ class SurfaceMemory {
   [[nodiscard]] std::size_t occupied() const;
 
  private:
+  /// 16 bytes, so the default table (2^14 slots, 256 KiB) stays in a core's L2 cache: the
+  /// lookups are random accesses, one per downsampled point.
   struct Slot {
-    uint64_t key = 0;  ///< packed cell coordinates; 0 = empty (never a packed key)
-    uint32_t scan = 0;
-    Cell cell;
+    uint64_t key = 0;                 ///< packed cell coordinates; 0 = empty (never a key)
+    std::array<int16_t, 3> normal{};  ///< unit normal × 32767; all zero: no plane
+    uint16_t scan = 0;                ///< scan counter mod 2^16 (ages compare modulo)
   };
   [[nodiscard]] std::optional<uint64_t> key_of(const Eigen::Vector3f& p_w) const;
   Slot* slot_for_write(uint64_t key);
@@ -57,7 +61,7 @@ class SurfaceMemory {
   std::vector<Slot> slots_;
   uint64_t mask_;
   int shift_;  ///< hash bits used: the top capacity_log2
-  uint32_t scan_ = 0;
+  uint16_t scan_ = 0;
   Eigen::Vector3f axis_ = Eigen::Vector3f::UnitZ();
 };
 

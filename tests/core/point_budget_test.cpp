@@ -21,14 +21,14 @@ TEST(SurfaceMemory, RemembersPlanesPerCellAndKeepsTheFacingNormalWithinAScan) {
   SurfaceMemory m(0.5);
   EXPECT_EQ(m.lookup({0.1f, 0.1f, 0.1f}).kind, Kind::kUnknown);
   m.begin_scan(Eigen::Vector3d::UnitZ());
-  m.remember_plane({0.1f, 0.1f, 0.1f}, Eigen::Vector3d::UnitX());  // a wall
+  m.remember_plane({0.1f, 0.1f, 0.1f}, Eigen::Vector3d::UnitX());      // a wall
   m.remember_plane({0.4f, 0.2f, 0.3f}, Eigen::Vector3d(0, 0.6, 0.8));  // a ledge, same cell
   m.remember_plane({0.2f, 0.2f, 0.2f}, Eigen::Vector3d::UnitY());      // another wall: loses
   m.remember_no_plane({0.3f, 0.3f, 0.3f});                             // no plane: loses
   const SurfaceMemory::Cell c = m.lookup({0.01f, 0.49f, 0.49f});
   ASSERT_EQ(c.kind, Kind::kPlane);
-  EXPECT_NEAR(c.normal.z(), 0.8f, 1e-6f);
-  EXPECT_NEAR(c.normal.norm(), 1.0f, 1e-6f);
+  EXPECT_NEAR(c.normal.z(), 0.8f, 1e-4f);  // stored as int16 × 32767
+  EXPECT_NEAR(c.normal.norm(), 1.0f, 1e-4f);
   // Neighbouring cells (floor rule: -0.01 is in cell -1) are separate.
   EXPECT_EQ(m.lookup({-0.01f, 0.1f, 0.1f}).kind, Kind::kUnknown);
   EXPECT_EQ(m.lookup({0.1f, 0.5f, 0.1f}).kind, Kind::kUnknown);
@@ -48,7 +48,7 @@ TEST(SurfaceMemory, IgnoresNonFiniteAndOutOfRangeInput) {
   const float inf = std::numeric_limits<float>::infinity();
   m.remember_plane({nan, 0, 0}, Eigen::Vector3d::UnitZ());
   m.remember_plane({inf, 0, 0}, Eigen::Vector3d::UnitZ());
-  m.remember_plane({1e9f, 0, 0}, Eigen::Vector3d::UnitZ());           // beyond ±2^20 cells
+  m.remember_plane({1e9f, 0, 0}, Eigen::Vector3d::UnitZ());          // beyond ±2^20 cells
   m.remember_plane({1, 1, 1}, Eigen::Vector3d(std::nan(""), 0, 0));  // bad normal
   m.remember_plane({1, 1, 1}, Eigen::Vector3d::Zero());
   EXPECT_EQ(m.occupied(), 0u);
@@ -78,7 +78,9 @@ TEST(SurfaceMemory, FixedCapacityEvictsTheOldestAndNeverGrows) {
   // Lookups agree with a brute-force model of what is still stored: nothing is misreported.
   for (int c = 0; c < 1000; ++c) {
     const SurfaceMemory::Cell cell = m.lookup(Eigen::Vector3f(float(c) + 0.5f, 0.5f, 0.5f));
-    if (cell.kind == Kind::kPlane) EXPECT_NEAR(cell.normal.z(), 1.0f, 1e-6f);
+    if (cell.kind == Kind::kPlane) {
+      EXPECT_NEAR(cell.normal.z(), 1.0f, 1e-4f);
+    }
   }
   m.clear();
   EXPECT_EQ(m.occupied(), 0u);
@@ -106,9 +108,9 @@ TEST(PointBudget, WithinTheBudgetEveryPointIsKept) {
   Fixture f(100, true);
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c = b.select(f.points, Eigen::Matrix3d::Identity(),
-                                       Eigen::Vector3d::Zero(), f.memory, Eigen::Vector3d::UnitZ(),
-                                       100, 0.5, out);
+  const PointBudgetCounts c =
+      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
+               Eigen::Vector3d::UnitZ(), 100, 0.5, out);
   ASSERT_EQ(out.size(), 100u);
   for (uint32_t i = 0; i < 100; ++i) EXPECT_EQ(out[i], i);
   EXPECT_EQ(c.kept, 100);
@@ -121,9 +123,9 @@ TEST(PointBudget, KeepsFacingAndUnknownPointsAndThinsTheSurplusEvenly) {
   Fixture f(400, false);  // x up to 120 m: cells >= 50 unknown
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c = b.select(f.points, Eigen::Matrix3d::Identity(),
-                                       Eigen::Vector3d::Zero(), f.memory, Eigen::Vector3d::UnitZ(),
-                                       300, 0.5, out);
+  const PointBudgetCounts c =
+      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
+               Eigen::Vector3d::UnitZ(), 300, 0.5, out);
   ASSERT_EQ(out.size(), 300u);
   EXPECT_EQ(c.kept, 300);
   EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));
@@ -172,9 +174,9 @@ TEST(PointBudget, MoreEssentialPointsThanTheBudgetAreThinnedToIt) {
   Fixture f(400, false);
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c = b.select(f.points, Eigen::Matrix3d::Identity(),
-                                       Eigen::Vector3d::Zero(), f.memory, Eigen::Vector3d::UnitZ(),
-                                       50, 0.5, out);
+  const PointBudgetCounts c =
+      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
+               Eigen::Vector3d::UnitZ(), 50, 0.5, out);
   EXPECT_EQ(out.size(), 50u);
   EXPECT_GT(c.essential, 50);
   EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));

@@ -86,12 +86,12 @@ TEST(PlaneFit, OffsetVarianceRatioMatchesMonteCarlo) {
   const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
   const double d = -0.7;
   const Eigen::Matrix<double, 3, 2> B = s2::tangent_basis(n);
-  const std::vector<Eigen::Vector2d> layout = {{0.0, 0.0},   {0.15, 0.02},  {-0.1, 0.12},
+  const std::vector<Eigen::Vector2d> layout = {{0.0, 0.0},   {0.15, 0.02},   {-0.1, 0.12},
                                                {0.05, -0.2}, {-0.18, -0.05}, {0.2, 0.18},
                                                {0.1, -0.08}, {-0.05, 0.25}};
   const double sigma = 0.01;
-  for (const Eigen::Vector2d& q_off : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.1),
-                                       Eigen::Vector2d(-0.6, 0.4)}) {
+  for (const Eigen::Vector2d& q_off :
+       {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(-0.6, 0.4)}) {
     const Eigen::Vector3d q = -d * n + B * q_off;
     std::mt19937_64 rng(7);
     std::normal_distribution<double> N(0.0, sigma);
@@ -100,7 +100,8 @@ TEST(PlaneFit, OffsetVarianceRatioMatchesMonteCarlo) {
     const int trials = 20000;
     for (int t = 0; t < trials; ++t) {
       std::vector<Eigen::Vector3f> pts;
-      for (const Eigen::Vector2d& a : layout) pts.push_back((-d * n + B * a + N(rng) * n).cast<float>());
+      for (const Eigen::Vector2d& a : layout)
+        pts.push_back((-d * n + B * a + N(rng) * n).cast<float>());
       Plane pl;
       ASSERT_TRUE(fit_plane(pts, 0.1, pl));
       const double r = pl.n.dot(q) + pl.d;
@@ -109,9 +110,9 @@ TEST(PlaneFit, OffsetVarianceRatioMatchesMonteCarlo) {
     }
     const double measured = sum2 / trials / (sigma * sigma);
     const double predicted = ratio_sum / trials;
-    EXPECT_NEAR(measured / predicted, 1.0, 0.05) << "query offset " << q_off.transpose()
-                                                 << ": measured " << measured << " predicted "
-                                                 << predicted;
+    EXPECT_NEAR(measured / predicted, 1.0, 0.05)
+        << "query offset " << q_off.transpose() << ": measured " << measured << " predicted "
+        << predicted;
   }
   // At the centroid only the centroid term remains: 1/k.
   std::vector<Eigen::Vector3f> pts;
