@@ -47,6 +47,10 @@ mapping:
   surface_memory_cell: 0.3         # m, cell of the remembered surface normals
   point_budget_warmup: 1.0         # s after the map is built (every point until then); the
                                    # budget is also off while extrinsic_est_en is true
+  # Map insertion skips a point within filter_size_map/4 of its fitted plane whose projection
+  # onto the plane lies in a voxel that already holds the surface: 2 cm range noise otherwise keeps
+  # filling the voxels beside each wall (the map grows and its surfaces thicken; FAST-LIO does so).
+  skip_represented_surface: true
   # Degeneracy flag (status degraded): the surfaces facing the least constrained direction
   # (within 60°) give less than this sum of (n·axis)², about that many points squarely facing it.
   # Measured: corridor axis max 1.7, closed arena min 2.2 (the arena's z is weak: Mid-360 FoV).

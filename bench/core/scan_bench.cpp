@@ -242,6 +242,16 @@ int main(int argc, char** argv) {
 
   std::vector<ScanRecord> scans;
   std::vector<frlio::eval::PoseSample> estimate;
+  // The bench's own per-scan records are allocated and touched before the run, so the RSS
+  // series shows the pipeline's memory, not these vectors growing (~230 B per scan, doubling).
+  auto preallocate_records = [&](double duration_s) {
+    const auto n =
+        static_cast<std::size_t>(std::max(0.0, duration_s) * 12.0) + 64;  // 10 Hz + margin
+    scans.resize(n);
+    scans.clear();
+    estimate.resize(n);
+    estimate.clear();
+  };
   pl::LioPipeline pipeline(pl::pipeline_params(cfg.config));
   pipeline.set_scan_observer([&](const pl::ScanOutput& o) {
     const frlio::core::ScanResult& r = o.result;
@@ -322,6 +332,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     data_s = f.duration_s;
+    preallocate_records(f.duration_s);
     while (sim->step([&](const SimFeeder::Item& it) {
       if (it.kind == SimFeeder::Item::kImu) {
         timed([&] { pipeline.add_imu(it.imu); });
@@ -336,6 +347,7 @@ int main(int argc, char** argv) {
     try {
       pl::BagSource source(args.bag, cfg.config.common.lid_topic, cfg.config.common.imu_topic,
                            pl::point_time_policy(cfg.config.preprocess));
+      preallocate_records(1e-9 * static_cast<double>(source.duration_ns()));
       pl::SourceMessage m;
       while (source.next(m)) {
         if (m.kind == pl::SourceMessage::Kind::kImu) {

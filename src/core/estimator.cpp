@@ -107,6 +107,7 @@ struct Estimator::Impl {
         surfaces(p.surface_memory_cell_m) {
     insertion.voxel_m = static_cast<float>(p.filter_size_map_m);
     insertion.num_match_points = p.num_neighbors;
+    insertion.skip_represented_surface = p.skip_represented_surface;
   }
 
   EstimatorParams params;
@@ -138,6 +139,7 @@ struct Estimator::Impl {
   RegistrationWorkspace registration;
   VoxelFilter voxel;
   map::MapInsertionPlan plan;
+  std::vector<map::InsertionPlane> insertion_planes;  // per chosen point, world
 
   void add_imu(const ImuSample& s_in);
   void process(const LidarScan& scan, ScanResult& out);
@@ -317,10 +319,19 @@ void Estimator::Impl::update(ScanResult& out) {
 void Estimator::Impl::insert_into_map(int64_t t_ns) {
   transform_down(x);
   const bool initial_phase = 1e-9 * double(t_ns - map_built_t_ns) < params.init_insert_time_s;
+  insertion_planes.clear();
+  if (params.skip_represented_surface) {
+    insertion_planes.resize(down_world.size());
+    for (std::size_t i = 0; i < down_world.size(); ++i) {
+      if (registration.plane_ok[i] == 0) continue;
+      insertion_planes[i].n = registration.planes[i].n.cast<float>();
+      insertion_planes[i].d = static_cast<float>(registration.planes[i].d);
+    }
+  }
   map::plan_map_insertion(
       down_world,
       std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()), insertion,
-      initial_phase, plan);
+      initial_phase, plan, insertion_planes);
   map::apply_map_insertion(tree, plan);
   remember_surfaces();
 }

@@ -88,7 +88,10 @@ struct EstimatorParams {
   /// The budget starts this long after the map is built: until then every point registers and
   /// enters the map, while the young map fills in and the filter converges from its prior.
   double point_budget_warmup_s = 1.0;
-  double surface_memory_cell_m = 0.3;    ///< cell of the remembered surface normals
+  double surface_memory_cell_m = 0.3;  ///< cell of the remembered surface normals
+  /// Map insertion skips points that only repeat a mapped surface across a voxel face
+  /// (map::InsertionCase::kSkipSurface). false: FAST-LIO, whose map keeps growing with noise.
+  bool skip_represented_surface = false;
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
   /// Weigh each point by its residual's variance: laser_point_cov × (1 + the fitted plane's own

@@ -21,11 +21,24 @@ Eigen::Vector3d voxel_centre(const Eigen::Vector3f& p, double side_m) {
 
 InsertionCase classify_insertion(const Eigen::Vector3f& p_w,
                                  std::span<const Eigen::Vector3f> nearest,
-                                 const MapInsertionParams& params) {
+                                 const MapInsertionParams& params, const InsertionPlane& plane) {
   if (!p_w.allFinite()) return InsertionCase::kInvalid;
   if (nearest.empty()) return InsertionCase::kDownsampled;
   const double side = params.voxel_m;
   const Eigen::Vector3d c = voxel_centre(p_w, side);
+  if (params.skip_represented_surface && plane.n.allFinite() && plane.n.squaredNorm() > 0.25f) {
+    const Eigen::Vector3d n = plane.n.cast<double>().normalized();
+    const double r = n.dot(p_w.cast<double>()) + double(plane.d);
+    if (std::abs(r) < 0.25 * side) {
+      const Eigen::Vector3f on_plane = (p_w.cast<double>() - r * n).cast<float>();
+      const Eigen::Vector3d c_on = voxel_centre(on_plane, side);
+      if (c_on != c) {
+        for (const Eigen::Vector3f& q : nearest) {
+          if (voxel_centre(q, side) == c_on) return InsertionCase::kSkipSurface;
+        }
+      }
+    }
+  }
   const Eigen::Vector3d off = (nearest.front().cast<double>() - c).cwiseAbs();
   if ((off.array() > 0.5 * side).all()) return InsertionCase::kPlain;
   // Only a full neighbour set is trusted to say the voxel is already well represented.
@@ -41,7 +54,8 @@ InsertionCase classify_insertion(const Eigen::Vector3f& p_w,
 
 void plan_map_insertion(std::span<const Eigen::Vector3f> points_w,
                         std::span<const KnnResult> neighbours, const MapInsertionParams& params,
-                        bool initial_phase, MapInsertionPlan& out) {
+                        bool initial_phase, MapInsertionPlan& out,
+                        std::span<const InsertionPlane> planes) {
   if (points_w.size() != neighbours.size()) {
     throw std::invalid_argument("plan_map_insertion: " + std::to_string(points_w.size()) +
                                 " points but " + std::to_string(neighbours.size()) +
@@ -51,12 +65,17 @@ void plan_map_insertion(std::span<const Eigen::Vector3f> points_w,
     throw std::invalid_argument(
         "plan_map_insertion: voxel_m must be > 0 and num_match_points >= 1");
   }
+  if (!planes.empty() && planes.size() != points_w.size()) {
+    throw std::invalid_argument("plan_map_insertion: " + std::to_string(points_w.size()) +
+                                " points but " + std::to_string(planes.size()) + " planes");
+  }
   out.clear();
   for (std::size_t i = 0; i < points_w.size(); ++i) {
     const Eigen::Vector3f& p = points_w[i];
+    const InsertionPlane plane = planes.empty() ? InsertionPlane{} : planes[i];
     const InsertionCase c = initial_phase && p.allFinite()
                                 ? InsertionCase::kDownsampled
-                                : classify_insertion(p, neighbours[i].points, params);
+                                : classify_insertion(p, neighbours[i].points, params, plane);
     switch (c) {
       case InsertionCase::kDownsampled:
         out.with_downsample.push_back(p);
@@ -66,6 +85,10 @@ void plan_map_insertion(std::span<const Eigen::Vector3f> points_w,
         break;
       case InsertionCase::kSkip:
         ++out.skipped;
+        break;
+      case InsertionCase::kSkipSurface:
+        ++out.skipped;
+        ++out.skipped_surface;
         break;
       case InsertionCase::kInvalid:
         ++out.invalid;

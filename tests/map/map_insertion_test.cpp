@@ -83,3 +83,53 @@ TEST(MapInsertion, ApplyInsertsIntoTree) {
 
 }  // namespace
 }  // namespace frlio::map
+
+namespace frlio::map {
+namespace {
+
+// kSkipSurface: a wall at x = 0.5 (a voxel face, voxel 0.5 m) mapped in voxel x in [0, 0.5);
+// range noise puts a point at x = 0.52, in the empty voxel beyond the face.
+TEST(MapInsertion, PointRepeatingAMappedSurfaceAcrossAVoxelFaceIsSkipped) {
+  MapInsertionParams params{0.5f, 5};
+  params.skip_represented_surface = true;
+  const Eigen::Vector3f p(0.52f, 0.1f, 0.1f);
+  // Neighbours on the wall, all farther from the point's voxel centre (0.75, 0.25, 0.25) than the
+  // point itself, so FAST-LIO's own skip rule does not apply.
+  const std::vector<Eigen::Vector3f> nn = {{0.48f, 0.1f, 0.12f},
+                                           {0.49f, 0.05f, 0.08f},
+                                           {0.47f, 0.12f, 0.05f},
+                                           {0.49f, 0.0f, 0.15f},
+                                           {0.48f, 0.15f, 0.02f}};
+  const InsertionPlane wall{Eigen::Vector3f::UnitX(), -0.49f};  // x = 0.49
+  EXPECT_EQ(classify_insertion(p, nn, params, wall), InsertionCase::kSkipSurface);
+  // Off: FAST-LIO's rule (nearest outside the voxel on x only: downsampled insertion).
+  params.skip_represented_surface = false;
+  EXPECT_EQ(classify_insertion(p, nn, params, wall), InsertionCase::kDownsampled);
+  params.skip_represented_surface = true;
+  // No plane, or farther than voxel/4 from it (a real surface in front of the wall): inserted.
+  EXPECT_EQ(classify_insertion(p, nn, params, InsertionPlane{}), InsertionCase::kDownsampled);
+  const Eigen::Vector3f in_front(0.64f, 0.1f, 0.1f);  // 0.15 m > 0.125 m
+  EXPECT_NE(classify_insertion(in_front, nn, params, wall), InsertionCase::kSkipSurface);
+  // The surface extends along itself into a new voxel (y = 0.6): its projection is there too,
+  // and no neighbour holds that voxel: inserted, so the map grows along real surfaces.
+  const Eigen::Vector3f along(0.49f, 0.6f, 0.1f);
+  EXPECT_NE(classify_insertion(along, nn, params, wall), InsertionCase::kSkipSurface);
+  // The projection's voxel is empty of neighbours: inserted.
+  const std::vector<Eigen::Vector3f> far_nn = {{0.9f, 0.9f, 0.9f}};
+  EXPECT_NE(classify_insertion(p, far_nn, params, wall), InsertionCase::kSkipSurface);
+  // The plan counts it, and checks the planes' count.
+  std::vector<Eigen::Vector3f> pts = {p};
+  std::vector<KnnResult> knn(1);
+  knn[0].points = nn;
+  MapInsertionPlan plan;
+  const std::vector<InsertionPlane> planes = {wall};
+  plan_map_insertion(pts, knn, params, false, plan, planes);
+  EXPECT_EQ(plan.skipped, 1u);
+  EXPECT_EQ(plan.skipped_surface, 1u);
+  EXPECT_TRUE(plan.with_downsample.empty());
+  const std::vector<InsertionPlane> two = {wall, wall};
+  EXPECT_THROW(plan_map_insertion(pts, knn, params, false, plan, two), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace frlio::map
