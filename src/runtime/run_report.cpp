@@ -31,18 +31,20 @@ long peak_rss_kb() {
 namespace {
 std::string latency_row(const char* name, const LatencySummary& s) {
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "| %s | %llu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", name,
-                static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us,
-                s.p99_us, s.p999_us, s.max_us);
+  // Percentiles from the log bins (a run longer than the kept samples) are marked "≤".
+  const char* le = s.exact ? "" : "≤ ";
+  std::snprintf(buf, sizeof(buf), "| %s | %llu | %.1f | %.1f | %s%.1f | %s%.1f | %s%.1f | %.1f |\n",
+                name, static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, le,
+                s.p50_us, le, s.p99_us, le, s.p999_us, s.max_us);
   return buf;
 }
 std::string latency_json(const LatencySummary& s) {
   char buf[256];
   std::snprintf(buf, sizeof(buf),
                 "{\"count\": %llu, \"mean_us\": %.3f, \"stddev_us\": %.3f, \"p50_us\": %.3f, "
-                "\"p99_us\": %.3f, \"p999_us\": %.3f, \"max_us\": %.3f}",
+                "\"p99_us\": %.3f, \"p999_us\": %.3f, \"max_us\": %.3f, \"exact\": %s}",
                 static_cast<unsigned long long>(s.count), s.mean_us, s.stddev_us, s.p50_us,
-                s.p99_us, s.p999_us, s.max_us);
+                s.p99_us, s.p999_us, s.max_us, s.exact ? "true" : "false");
   return buf;
 }
 }  // namespace

@@ -1,8 +1,12 @@
 // BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange, ChunkedVector, the IMU thread's
 // polling wait.
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <random>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -147,6 +151,65 @@ TEST(LatencyHistogram, NearestRankPercentiles) {
   ASSERT_EQ(bins.size(), 11u);
   EXPECT_EQ(bins[0], 99u);  // 1..99 µs
   EXPECT_EQ(bins[10], 1u);  // 1000 µs
+}
+
+TEST(LatencyHistogram, LogBinsCoverEveryValueWithinOnePart128) {
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 20000; ++i) {
+    const int64_t v = static_cast<int64_t>((rng() >> 1) >> (rng() % 63));  // >= 0, all scales
+    const int b = LatencyHistogram::bin_of(v);
+    ASSERT_GE(b, 0);
+    ASSERT_LT(b, LatencyHistogram::kBins);
+    ASSERT_LE(LatencyHistogram::bin_low_ns(b), v);
+    ASSERT_GE(LatencyHistogram::bin_high_ns(b), v);
+    const double width = double(LatencyHistogram::bin_high_ns(b) - LatencyHistogram::bin_low_ns(b));
+    ASSERT_LE(width, double(LatencyHistogram::bin_low_ns(b)) / 128.0 + 1e-9);
+  }
+  EXPECT_EQ(LatencyHistogram::bin_of(-5), 0);
+  EXPECT_EQ(LatencyHistogram::bin_of(127), 127);
+  EXPECT_EQ(LatencyHistogram::bin_of(128), 128);
+  EXPECT_EQ(LatencyHistogram::bin_of(std::numeric_limits<int64_t>::max()),
+            LatencyHistogram::kBins - 1);
+}
+
+TEST(LatencyHistogram, BeyondTheKeptSamplesPercentilesComeFromBinsWithin08Percent) {
+  LatencyHistogram h;
+  h.reserve(1000);  // keeps 1000 samples exactly; the other 199 000 only in the bins
+  std::mt19937_64 rng(9);
+  std::lognormal_distribution<double> lat(std::log(40e3), 0.6);  // ~40 µs, a long tail
+  std::vector<int64_t> all;
+  for (int i = 0; i < 200000; ++i) {
+    const auto v = static_cast<int64_t>(lat(rng));
+    all.push_back(v);
+    h.record_ns(v);
+  }
+  const LatencySummary s = h.summary();
+  EXPECT_FALSE(s.exact);
+  EXPECT_EQ(s.count, 200000u);
+  std::vector<int64_t> sorted = all;
+  std::sort(sorted.begin(), sorted.end());
+  auto exact_us = [&](double q) {
+    const auto rank = static_cast<std::size_t>(std::ceil(q * double(sorted.size())));
+    return 1e-3 * double(sorted[rank - 1]);
+  };
+  for (const auto& [got, q] : {std::pair{s.p50_us, 0.5}, {s.p99_us, 0.99}, {s.p999_us, 0.999}}) {
+    EXPECT_GE(got, exact_us(q)) << q;
+    EXPECT_LE(got, exact_us(q) * (1.0 + 1.0 / 128.0)) << q;
+  }
+  EXPECT_DOUBLE_EQ(s.max_us, 1e-3 * double(sorted.back()));
+  double mean = 0;
+  for (int64_t v : all) mean += double(v);
+  mean /= double(all.size());
+  double var = 0;
+  for (int64_t v : all) var += (double(v) - mean) * (double(v) - mean);
+  EXPECT_NEAR(s.mean_us, 1e-3 * mean, 1e-6);
+  EXPECT_NEAR(s.stddev_us, 1e-3 * std::sqrt(var / double(all.size())), 1e-6);
+  // The plot bins still add up to every sample.
+  const auto b = h.bins(10.0, 500.0);
+  uint64_t total = 0;
+  for (uint64_t c : b) total += c;
+  EXPECT_EQ(total, 200000u);
+  EXPECT_NE(to_string(s).find("(binned)"), std::string::npos);
 }
 
 TEST(PathBuilder, ThrottlesToRateAndBoundsLength) {
