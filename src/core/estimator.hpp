@@ -56,9 +56,9 @@ struct ScanResult {
   int input_points = 0;                          ///< valid points received
   int downsampled_points = 0;                    ///< after the filter_size_surf voxel filter
   int registration_points = 0;  ///< of those, within mapping.max_registration_points
-  int effective_points = 0;                      ///< points with an accepted plane in the last pass
-  int iterations = 0;                            ///< IESKF passes run
-  bool converged = false;  ///< stopped on the convergence test (not on the pass limit)
+  int effective_points = 0;     ///< points with an accepted plane in the last pass
+  int iterations = 0;           ///< IESKF passes run
+  bool converged = false;       ///< stopped on the convergence test (not on the pass limit)
   /// Smallest eigenvalue of the position / rotation 3×3 blocks of HᵀH (unweighted; m⁰ and m²),
   /// HᵀH accumulated over the effective points of the last pass. Small = degenerate direction.
   double min_eig_position = 0;

@@ -220,16 +220,23 @@ TEST(DdsPubSub, SecondProcessOverLoopbackWire) {
   // Fork before any DDS entity exists so the child starts its own Cyclone instance: samples then
   // cross the loopback interface (unicast discovery of the localhost config) instead of the
   // in-process path.
+  // Discovery is asymmetric: the writer can match the reader before the reader has matched the
+  // writer, and a keep-last-10 writer then only retransmits its last 10 samples. So the child
+  // starts publishing when the parent's reader has matched too (a byte on a pipe).
   const ParticipantOptions opts = test::loopback_options();
   constexpr int kCount = 50;
+  int go[2];
+  ASSERT_EQ(pipe(go), 0);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
+    close(go[1]);
     int rc = 1;
     {
       Participant p(opts);
       Publisher pub(p, "/odom", "nav_msgs/msg/Odometry");
-      if (pub.wait_for_subscribers(10s).ok) {
+      char byte = 0;
+      if (pub.wait_for_subscribers(10s).ok && read(go[0], &byte, 1) == 1) {
         rc = 0;
         for (int i = 0; i < kCount; ++i) {
           if (!pub.publish(make_odom(i)).ok) rc = 2;
@@ -244,6 +251,13 @@ TEST(DdsPubSub, SecondProcessOverLoopbackWire) {
   {
     Participant p(opts);
     Subscriber sub(p, "/odom", "nav_msgs/msg/Odometry");
+    EXPECT_TRUE(sub.wait_for_publishers(10s).ok);
+    const char byte = 1;
+    // A failed wait still releases the child. The parent's own read end stays open until after
+    // the write, so a child that already left cannot make it raise SIGPIPE.
+    EXPECT_EQ(write(go[1], &byte, 1), 1);
+    close(go[1]);
+    close(go[0]);
     got = take_n<io::msg::Odometry>(sub, kCount, 15s);
   }
   int status = 0;
