@@ -56,14 +56,14 @@ std::vector<Rect> indoor_scene() {
   return r;
 }
 
-Points sample_scene(std::size_t n, std::uint32_t seed) {
-  const auto rects = indoor_scene();
+Points sample_rects(const std::vector<Rect>& rects, std::size_t n, float noise_m,
+                    std::uint32_t seed) {
   std::vector<float> cum;
   float total = 0;
   for (const auto& r : rects) cum.push_back(total += r.area());
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u01(0, 1);
-  std::normal_distribution<float> noise(0, 0.01f);
+  std::normal_distribution<float> noise(0, noise_m);
   Points pts(n);
   for (auto& p : pts) {
     const float pick = u01(rng) * total;
@@ -74,6 +74,10 @@ Points sample_scene(std::size_t n, std::uint32_t seed) {
         Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
   }
   return pts;
+}
+
+Points sample_scene(std::size_t n, std::uint32_t seed) {
+  return sample_rects(indoor_scene(), n, 0.01f, seed);
 }
 
 Points queries_near(const Points& pts, std::size_t n, std::uint32_t seed) {
@@ -159,25 +163,6 @@ std::vector<Rect> room_scene() {
     r.push_back({c + Eigen::Vector3f(sx, 0, 0), {0, sy, 0}, {0, 0, sz}});
   }
   return r;
-}
-Points sample_rects(const std::vector<Rect>& rects, std::size_t n, float noise_m,
-                    std::uint32_t seed) {
-  std::vector<float> cum;
-  float total = 0;
-  for (const auto& r : rects) cum.push_back(total += r.area());
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u01(0, 1);
-  std::normal_distribution<float> noise(0, noise_m);
-  Points pts(n);
-  for (auto& p : pts) {
-    const float pick = u01(rng) * total;
-    const auto i =
-        static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), pick) - cum.begin());
-    const Rect& r = rects[std::min(i, rects.size() - 1)];
-    p = r.origin + u01(rng) * r.a + u01(rng) * r.b +
-        Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
-  }
-  return pts;
 }
 const ScanWorkload& scan_workload() {
   static const ScanWorkload w = [] {

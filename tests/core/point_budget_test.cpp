@@ -104,18 +104,22 @@ struct Fixture {
   }
 };
 
+// The fixture's points selected from a pose translated by t_w (no rotation), facing cone 60°.
+PointBudgetCounts select(PointBudget& b, const Fixture& f, const Eigen::Vector3d& axis, int budget,
+                         std::vector<uint32_t>& out,
+                         const Eigen::Vector3d& t_w = Eigen::Vector3d::Zero()) {
+  return b.select(f.points, Eigen::Matrix3d::Identity(), t_w, f.memory, axis, budget, 0.5, out);
+}
+
 TEST(PointBudget, WithinTheBudgetEveryPointIsKept) {
   Fixture f(100, true);
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c =
-      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
-               Eigen::Vector3d::UnitZ(), 100, 0.5, out);
+  const PointBudgetCounts c = select(b, f, Eigen::Vector3d::UnitZ(), 100, out);
   ASSERT_EQ(out.size(), 100u);
   for (uint32_t i = 0; i < 100; ++i) EXPECT_EQ(out[i], i);
   EXPECT_EQ(c.kept, 100);
-  b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
-           Eigen::Vector3d::UnitZ(), 0, 0.5, out);  // 0: no budget
+  select(b, f, Eigen::Vector3d::UnitZ(), 0, out);  // 0: no budget
   EXPECT_EQ(out.size(), 100u);
 }
 
@@ -123,9 +127,7 @@ TEST(PointBudget, KeepsFacingAndUnknownPointsAndThinsTheSurplusEvenly) {
   Fixture f(400, false);  // x up to 120 m: cells >= 50 unknown
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c =
-      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
-               Eigen::Vector3d::UnitZ(), 300, 0.5, out);
+  const PointBudgetCounts c = select(b, f, Eigen::Vector3d::UnitZ(), 300, out);
   ASSERT_EQ(out.size(), 300u);
   EXPECT_EQ(c.kept, 300);
   EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));
@@ -161,12 +163,10 @@ TEST(PointBudget, TheAxisAndThePoseDecideWhatFaces) {
   PointBudget b;
   std::vector<uint32_t> out;
   // Weak axis x: the cells with normal x (10..39) are essential now, the z ones surplus.
-  PointBudgetCounts c = b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
-                                 f.memory, Eigen::Vector3d::UnitX(), 200, 0.5, out);
+  PointBudgetCounts c = select(b, f, Eigen::Vector3d::UnitX(), 200, out);
   EXPECT_EQ(c.essential, 100);  // x in [10, 40): 100 points
   // Shifted by the pose (+30 m in x): points land in other cells.
-  c = b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d(30, 0, 0), f.memory,
-               Eigen::Vector3d::UnitX(), 200, 0.5, out);
+  c = select(b, f, Eigen::Vector3d::UnitX(), 200, out, Eigen::Vector3d(30, 0, 0));
   EXPECT_EQ(c.essential, 34);  // x + 30 in [10, 40): x < 10
 }
 
@@ -174,9 +174,7 @@ TEST(PointBudget, MoreEssentialPointsThanTheBudgetAreThinnedToIt) {
   Fixture f(400, false);
   PointBudget b;
   std::vector<uint32_t> out;
-  const PointBudgetCounts c =
-      b.select(f.points, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), f.memory,
-               Eigen::Vector3d::UnitZ(), 50, 0.5, out);
+  const PointBudgetCounts c = select(b, f, Eigen::Vector3d::UnitZ(), 50, out);
   EXPECT_EQ(out.size(), 50u);
   EXPECT_GT(c.essential, 50);
   EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));

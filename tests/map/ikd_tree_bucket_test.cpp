@@ -15,34 +15,11 @@ using testing::expect_knn_matches;
 using testing::expect_same_content;
 using testing::Oracle;
 
-/// The documented order of equal distances: x, then y, then z, -0 before +0.
-bool tie_less(const std::pair<float, Eigen::Vector3f>& a,
-              const std::pair<float, Eigen::Vector3f>& b) {
-  if (a.first != b.first) return a.first < b.first;
-  for (int i = 0; i < 3; ++i) {
-    const float x = a.second[i];
-    const float y = b.second[i];
-    if (x != y) return x < y;
-    if (std::signbit(x) != std::signbit(y)) return std::signbit(x);
-  }
-  return false;
-}
-
 /// Brute force with the tie rule: the exact points (not only distances) a query must return.
 std::vector<Eigen::Vector3f> brute_knn_points(const std::vector<Eigen::Vector3f>& pts,
                                               const Eigen::Vector3f& q, int k, float max_dist_m) {
-  const float max_d2 =
-      max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
-  std::vector<std::pair<float, Eigen::Vector3f>> all;
-  for (const auto& p : pts) {
-    const float d2 = testing::oracle_sq_dist(p, q);
-    if (d2 <= max_d2) all.emplace_back(d2, p);
-  }
-  std::sort(all.begin(), all.end(), tie_less);
   std::vector<Eigen::Vector3f> out;
-  for (std::size_t i = 0; i < all.size() && i < static_cast<std::size_t>(k); ++i) {
-    out.push_back(all[i].second);
-  }
+  for (const auto& [d2, p] : testing::brute_knn(pts, q, k, max_dist_m)) out.push_back(p);
   return out;
 }
 

@@ -12,32 +12,11 @@
 namespace frlio::map {
 namespace {
 
-/// The documented order: distance, then x, y, z, -0 before +0.
-bool neighbour_less(const std::pair<float, Eigen::Vector3f>& a,
-                    const std::pair<float, Eigen::Vector3f>& b) {
-  if (a.first != b.first) return a.first < b.first;
-  for (int i = 0; i < 3; ++i) {
-    const float x = a.second[i];
-    const float y = b.second[i];
-    if (x != y) return x < y;
-    if (std::signbit(x) != std::signbit(y)) return std::signbit(x);
-  }
-  return false;
-}
-
 /// Checks tree.knn against brute force over `pts`: same points (bit for bit), same order, same
 /// float distances.
 void expect_exact_knn(const IkdTree& tree, const std::vector<Eigen::Vector3f>& pts,
                       const Eigen::Vector3f& q, int k, float max_dist_m) {
-  const float max_d2 =
-      max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
-  std::vector<std::pair<float, Eigen::Vector3f>> all;
-  for (const auto& p : pts) {
-    const float d2 = testing::oracle_sq_dist(p, q);
-    if (d2 <= max_d2) all.emplace_back(d2, p);
-  }
-  std::sort(all.begin(), all.end(), neighbour_less);
-  if (all.size() > static_cast<std::size_t>(k)) all.resize(static_cast<std::size_t>(k));
+  const auto all = testing::brute_knn(pts, q, k, max_dist_m);
   KnnResult got;
   tree.knn(q, k, max_dist_m, got);
   ASSERT_EQ(got.points.size(), all.size()) << "query " << q.transpose() << " k " << k;

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -25,6 +27,36 @@ inline float oracle_sq_dist(const Eigen::Vector3f& a, const Eigen::Vector3f& b) 
 
 inline bool lex_less(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+/// The tree's documented order of (squared distance, point): distance, then x, y, z, with -0
+/// before +0 (IkdTree's tie rule).
+inline bool neighbour_less(const std::pair<float, Eigen::Vector3f>& a,
+                           const std::pair<float, Eigen::Vector3f>& b) {
+  if (a.first != b.first) return a.first < b.first;
+  for (int i = 0; i < 3; ++i) {
+    const float x = a.second[i];
+    const float y = b.second[i];
+    if (x != y) return x < y;
+    if (std::signbit(x) != std::signbit(y)) return std::signbit(x);
+  }
+  return false;
+}
+
+/// Brute-force k-NN with the tie rule: the (squared distance, point) pairs IkdTree::knn must
+/// return, nearest first, at most k within max_dist_m (<= 0: unbounded).
+inline std::vector<std::pair<float, Eigen::Vector3f>> brute_knn(
+    const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& q, int k, float max_dist_m) {
+  const float max_d2 =
+      max_dist_m > 0.0f ? max_dist_m * max_dist_m : std::numeric_limits<float>::infinity();
+  std::vector<std::pair<float, Eigen::Vector3f>> all;
+  for (const auto& p : pts) {
+    const float d2 = oracle_sq_dist(p, q);
+    if (d2 <= max_d2) all.emplace_back(d2, p);
+  }
+  std::sort(all.begin(), all.end(), neighbour_less);
+  if (all.size() > static_cast<std::size_t>(k)) all.resize(static_cast<std::size_t>(k));
+  return all;
 }
 
 inline std::vector<Eigen::Vector3f> sorted(std::vector<Eigen::Vector3f> v) {
