@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 #include <time.h>
@@ -130,9 +131,10 @@ struct Estimator::Impl {
   ScanTrajectory trajectory;
   std::vector<Eigen::Vector3f> deskewed;  // LiDAR frame at scan end
   std::vector<Eigen::Vector3f> down;      // voxel-filtered, LiDAR frame
-  std::vector<Eigen::Vector3f> chosen;    // of those, the points within the budget
-  std::vector<uint32_t> chosen_index;
-  std::vector<Eigen::Vector3f> down_world;  // `chosen` in the world (the map's input)
+  std::vector<Eigen::Vector3f> budgeted;  // the points within the budget, when it applies
+  std::vector<uint32_t> budgeted_index;
+  bool budget_applied = false;
+  std::vector<Eigen::Vector3f> down_world;  // chosen() in the world (the map's input)
   SurfaceMemory surfaces;
   PointBudget budget;
   Eigen::Vector3d weak_axis = Eigen::Vector3d::Zero();  // of the last registration
@@ -149,6 +151,9 @@ struct Estimator::Impl {
   void insert_into_map(int64_t t_ns);
   void transform_down(const NavState& s);
   void choose_points(int64_t t_ns, ScanResult& out);
+  /// The points this scan registers and inserts: `down`, or its budgeted subset.
+  std::span<const Eigen::Vector3f> chosen() const { return budget_applied ? budgeted : down; }
+  double seconds_since_map(int64_t t_ns) const { return 1e-9 * double(t_ns - map_built_t_ns); }
   void remember_surfaces();
   void register_points(ScanResult& out) const;
 };
@@ -245,31 +250,31 @@ bool Estimator::Impl::propagate_to(int64_t end_ns, bool& gap) {
 }
 
 void Estimator::Impl::transform_down(const NavState& s) {
-  down_world.resize(chosen.size());
+  const std::span<const Eigen::Vector3f> pts = chosen();
+  down_world.resize(pts.size());
   const Eigen::Matrix3d R_w_l = s.R_w_i * s.R_i_l;
   const Eigen::Vector3d t_w_l = s.R_w_i * s.t_i_l + s.p_w_i;
-  for (std::size_t i = 0; i < chosen.size(); ++i) {
-    down_world[i] = (R_w_l * chosen[i].cast<double>() + t_w_l).cast<float>();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    down_world[i] = (R_w_l * pts[i].cast<double>() + t_w_l).cast<float>();
   }
 }
 
 // The budget picks from `down` at the prior pose; without one, every point is chosen.
 void Estimator::Impl::choose_points(int64_t t_ns, ScanResult& out) {
-  const bool warming_up = 1e-9 * double(t_ns - map_built_t_ns) < params.point_budget_warmup_s;
+  const bool warming_up = seconds_since_map(t_ns) < params.point_budget_warmup_s;
   // Online extrinsic estimation sees the lever arm through every point's small rotation
   // residuals: the surplus is information there, so the budget applies to a fixed mount only.
   const bool calibrating = params.extrinsic.estimate_online;
-  if (params.max_registration_points <= 0 || warming_up || calibrating) {
-    chosen = down;
-  } else {
+  budget_applied = params.max_registration_points > 0 && !warming_up && !calibrating;
+  if (budget_applied) {
     const Eigen::Matrix3d R_w_l = x.R_w_i * x.R_i_l;
     const Eigen::Vector3d t_w_l = x.R_w_i * x.t_i_l + x.p_w_i;
     budget.select(down, R_w_l, t_w_l, surfaces, weak_axis, params.max_registration_points,
-                  kFacingCos, chosen_index);
-    chosen.resize(chosen_index.size());
-    for (std::size_t i = 0; i < chosen_index.size(); ++i) chosen[i] = down[chosen_index[i]];
+                  kFacingCos, budgeted_index);
+    budgeted.resize(budgeted_index.size());
+    for (std::size_t i = 0; i < budgeted_index.size(); ++i) budgeted[i] = down[budgeted_index[i]];
   }
-  out.registration_points = static_cast<int>(chosen.size());
+  out.registration_points = static_cast<int>(chosen().size());
 }
 
 // What this scan's registration found about the surfaces, at the posterior (down_world).
@@ -296,7 +301,7 @@ void Estimator::Impl::register_points(ScanResult& out) const {
 }
 
 void Estimator::Impl::update(ScanResult& out) {
-  const RegistrationOutcome r = register_scan(params, tree, chosen, x, P, registration);
+  const RegistrationOutcome r = register_scan(params, tree, chosen(), x, P, registration);
   if (r.updated) weak_axis = r.weak_axis_position;
   out.iterations = r.iterations;
   out.converged = r.converged;
@@ -318,7 +323,7 @@ void Estimator::Impl::update(ScanResult& out) {
 
 void Estimator::Impl::insert_into_map(int64_t t_ns) {
   transform_down(x);
-  const bool initial_phase = 1e-9 * double(t_ns - map_built_t_ns) < params.init_insert_time_s;
+  const bool initial_phase = seconds_since_map(t_ns) < params.init_insert_time_s;
   insertion_planes.clear();
   if (params.skip_represented_surface) {
     insertion_planes.resize(down_world.size());
@@ -333,7 +338,6 @@ void Estimator::Impl::insert_into_map(int64_t t_ns) {
       std::span<const map::KnnResult>(registration.neighbours.data(), down_world.size()), insertion,
       initial_phase, plan, insertion_planes);
   map::apply_map_insertion(tree, plan);
-  remember_surfaces();
 }
 
 void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
@@ -388,8 +392,8 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   } else if (static_cast<int>(down.size()) < params.num_neighbors + 1) {
     out.status = ScanStatus::kTooFewPoints;
   } else if (!map_built) {
-    chosen = down;  // the first map takes every point
-    out.registration_points = static_cast<int>(chosen.size());
+    budget_applied = false;  // the first map takes every point
+    out.registration_points = static_cast<int>(down.size());
     transform_down(x);
     tree.build(down_world);
     const Eigen::Vector3d p_w_l = x.p_w_i + x.R_w_i * x.t_i_l;
@@ -411,6 +415,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     const Stamp t2 = Stamp::now();
     // FAST-LIO inserts even without effective points (else an unmapped region never heals).
     insert_into_map(scan.end_ns);
+    remember_surfaces();
     const Stamp t3 = Stamp::now();
     add_stage(out, &ScanTimings::map_us, t_down, t1);
     add_stage(out, &ScanTimings::update_us, t1, t2);

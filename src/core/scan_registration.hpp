@@ -35,11 +35,6 @@ struct RegistrationWorkspace {
   std::vector<Plane> planes;
   std::vector<uint8_t> plane_ok;  ///< the last fit to neighbours[i] succeeded
   std::vector<uint8_t> selected;
-  // Scratch of the batched first search.
-  std::vector<Eigen::Vector3f> queries;              ///< world points at the prior
-  std::vector<std::pair<uint64_t, uint32_t>> order;  ///< (region key, point index)
-  std::vector<Eigen::Vector3f> candidates;           ///< map points around one region
-  std::vector<std::pair<float, uint32_t>> best;      ///< (squared distance, candidate)
 };
 
 struct RegistrationOutcome {
