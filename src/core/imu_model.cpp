@@ -2,6 +2,7 @@
 #include "core/imu_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/s2.hpp"
@@ -93,12 +94,66 @@ Eigen::Matrix<double, 12, 12> process_noise(const ImuNoiseParams& noise, double 
   return q.asDiagonal();
 }
 
+namespace {
+
+constexpr std::array<int, 3> kMovedRows = {kIdxP, kIdxR, kIdxV};                  // of F_x
+constexpr std::array<int, 5> kNoisyRows = {kIdxP, kIdxR, kIdxV, kIdxBg, kIdxBa};  // of F_w
+
+template <std::size_t N>
+bool in_blocks(int row, const std::array<int, N>& blocks) {
+  for (const int b : blocks) {
+    if (row >= b && row < b + 3) return true;
+  }
+  return false;
+}
+
+// Whether J has the structure propagate_covariance's short cut relies on.
+bool has_propagation_structure(const PropagationJacobians& J) {
+  for (int r = 0; r < kStateDim; ++r) {
+    if (!in_blocks(r, kMovedRows)) {
+      for (int c = 0; c < kStateDim; ++c) {
+        if (J.F_x(r, c) != (r == c ? 1.0 : 0.0)) return false;
+      }
+    }
+    if (!in_blocks(r, kNoisyRows) && !J.F_w.row(r).isZero(0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+StateMatrix propagate_covariance(const StateMatrix& P, const PropagationJacobians& J,
+                                 const Eigen::Matrix<double, 12, 12>& Q) {
+  if (!has_propagation_structure(J) || !Q.isDiagonal(0.0)) {
+    const StateMatrix dense = J.F_x * P * J.F_x.transpose() + J.F_w * Q * J.F_w.transpose();
+    return 0.5 * (dense + dense.transpose());
+  }
+  // F_x is the identity outside the rows of p, θ and v, so F_x P F_xᵀ only recomputes those 9
+  // rows and then those 9 columns (~2.5× fewer operations than two dense products; this runs at
+  // every IMU sample, in the estimator and on the flight layer's IMU thread).
+  Eigen::Matrix<double, 9, kStateDim> F_rows;
+  for (int b = 0; b < 3; ++b) F_rows.middleRows<3>(3 * b) = J.F_x.middleRows<3>(kMovedRows[b]);
+  StateMatrix M = P;
+  const Eigen::Matrix<double, 9, kStateDim> FP = F_rows * P;
+  for (int b = 0; b < 3; ++b) M.middleRows<3>(kMovedRows[b]) = FP.middleRows<3>(3 * b);
+  const Eigen::Matrix<double, kStateDim, 9> MFt = M * F_rows.transpose();
+  for (int b = 0; b < 3; ++b) M.middleCols<3>(kMovedRows[b]) = MFt.middleCols<3>(3 * b);
+  // F_w Q F_wᵀ on the 15 rows F_w has (θ, p, v, b_g, b_a).
+  Eigen::Matrix<double, 15, 12> G;
+  for (int b = 0; b < 5; ++b) G.middleRows<3>(3 * b) = J.F_w.middleRows<3>(kNoisyRows[b]);
+  const Eigen::Matrix<double, 15, 15> GQGt = G * Q.diagonal().asDiagonal() * G.transpose();
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 5; ++c) {
+      M.block<3, 3>(kNoisyRows[r], kNoisyRows[c]) += GQGt.block<3, 3>(3 * r, 3 * c);
+    }
+  }
+  return 0.5 * (M + M.transpose());
+}
+
 void propagate_with_covariance(NavState& x, StateMatrix& P, const ImuInput& u, double dt_s,
                                const ImuNoiseParams& noise) {
   const PropagationJacobians J = propagation_jacobians(x, u, dt_s);
-  const Eigen::Matrix<double, 12, 12> Q = process_noise(noise, dt_s);
-  P = J.F_x * P * J.F_x.transpose() + J.F_w * Q * J.F_w.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
+  P = propagate_covariance(P, J, process_noise(noise, dt_s));
   x = integrate(x, u, dt_s);
 }
 

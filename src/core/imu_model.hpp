@@ -70,6 +70,13 @@ struct PropagationJacobians {
 /// (FAST-LIO's per-sample variances with Δt inside F_w, or continuous densities; see docs).
 [[nodiscard]] Eigen::Matrix<double, 12, 12> process_noise(const ImuNoiseParams& noise, double dt_s);
 
+/// F_x P F_xᵀ + F_w Q F_wᵀ, symmetric. For Jacobians of propagation_jacobians()'s structure
+/// (F_x the identity outside the rows of p, θ, v; F_w zero outside those of p, θ, v, b_g, b_a)
+/// and a diagonal Q it touches only those rows and columns; any other input takes the dense
+/// products (same result to rounding).
+[[nodiscard]] StateMatrix propagate_covariance(const StateMatrix& P, const PropagationJacobians& J,
+                                               const Eigen::Matrix<double, 12, 12>& Q);
+
 /// State and covariance one step forward: P ← F_x P F_xᵀ + F_w Q F_wᵀ.
 void propagate_with_covariance(NavState& x, StateMatrix& P, const ImuInput& u, double dt_s,
                                const ImuNoiseParams& noise);

@@ -44,9 +44,13 @@ struct MeasurementSystem {
 /// One IESKF pass at iterate x_j with prior (x_prior, P_prior⁻¹) and residual model r + Hδ:
 ///   P_j⁻¹ = Jᵀ P_prior⁻¹ J, δ₀ = −J⁻¹ (x_j ⊟ x_prior),
 ///   S = P_j⁻¹ + HᵀH/σ², δ* = δ₀ − S⁻¹ (Hᵀr + HᵀH δ₀)/σ² (≡ −K r − (I − K H) J⁻¹ (x_j ⊟ x̂)).
-/// Writes δ* and, if requested, the posterior S⁻¹ = (I − K H) P_j expressed at x_j.
+/// Writes δ* and, if requested, the information S at x_j, whose inverse (I − K H) P_j is the
+/// posterior covariance there (covariance_from_information; only the last pass needs it).
 void ieskf_increment(const NavState& x_prior, const StateMatrix& P_prior_inverse,
                      const NavState& x_j, const MeasurementSystem& system, double meas_var,
-                     StateVector& delta, StateMatrix* posterior_at_x_j);
+                     StateVector& delta, StateMatrix* information_at_x_j);
+
+/// S⁻¹, symmetric (S symmetric positive definite, as ieskf_increment writes it).
+[[nodiscard]] StateMatrix covariance_from_information(const StateMatrix& S);
 
 }  // namespace frlio::core

@@ -2,6 +2,7 @@
 #include "core/scan_registration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -74,6 +75,37 @@ void search_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k
   record_search(q, k, max_dist, nb, rec);
 }
 
+// A later search of the same point: the k+1 points found at rec.query are all within
+// next_m + |q − rec.query| of q, so the k+1 nearest of q lie within that radius too and the
+// search may stop there (same result, fewer nodes visited). Returns whether the k nearest are
+// the same points in the same order as before, in which case their plane needs no new fit.
+bool research_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k, float max_dist,
+                         map::KnnResult& nb, RegistrationWorkspace::Search& rec) {
+  constexpr int kMaxKept = 16;
+  std::array<Eigen::Vector3f, kMaxKept> before;
+  const int kept = static_cast<int>(nb.points.size());
+  const bool comparable = kept == k && k <= kMaxKept;
+  if (comparable) std::copy(nb.points.begin(), nb.points.end(), before.begin());
+  float bound = max_dist;
+  const double moved_m = (q - rec.query).cast<double>().norm();
+  // Relative and absolute margins cover float rounding of the tree's squared distances.
+  const double reach_m = (double(rec.next_m) + moved_m) * (1.0 + 1e-4) + 1e-4;
+  if (std::isfinite(reach_m) && (max_dist <= 0.0f || reach_m < double(max_dist))) {
+    bound = static_cast<float>(reach_m);
+  }
+  search_neighbours(tree, q, k, bound, nb, rec);
+  if (bound != max_dist && !(rec.next_m < bound)) {
+    // No (k+1)-th inside the reach (record_search then reports the radius) cannot happen, as
+    // the old k+1 are there; stay exact anyway.
+    search_neighbours(tree, q, k, max_dist, nb, rec);
+  }
+  if (!comparable || static_cast<int>(nb.points.size()) != k) return false;
+  for (int j = 0; j < k; ++j) {
+    if (nb.points[j] != before[j]) return false;
+  }
+  return true;
+}
+
 // The k neighbours found at rec.query are still the k nearest of q when q moved by less than
 // half the gap between the k-th and (k+1)-th distances (triangle inequality; a margin covers
 // float rounding). Then only their distances and order are refreshed, exactly as a new search
@@ -116,13 +148,15 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
   const bool with_extrinsic = params.extrinsic.estimate_online;
 
   const NavState x_prior = x;
-  const StateMatrix P_prior = P;
-  const StateMatrix P_prior_inv = P_prior.llt().solve(StateMatrix::Identity());
+  const StateMatrix P_prior_inv = P.llt().solve(StateMatrix::Identity());
 
   MeasurementSystem sys;
   MeasurementSystem last_sys;
   bool have_posterior = false;
-  StateMatrix posterior = P_prior;
+  // The last fused pass: its iterate, its information there and where it moved to. Only that
+  // pass's covariance is kept, so it is computed once, after the loop.
+  NavState x_last_pass = x;
+  StateMatrix information_last_pass;
   bool research = true;
   int converged_passes = 0;
   const int passes = params.max_iteration + 1;
@@ -141,8 +175,15 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
         // Later searches of the scan re-use the neighbours when provably unchanged.
         const bool reused =
             pass > 0 && reuse_neighbours(q, k, max_dist, ws.searches[i], nb, reordered);
-        if (!reused) search_neighbours(tree, q, k, max_dist, nb, ws.searches[i]);
-        if (!reused || reordered) {
+        bool same_set = false;
+        if (!reused) {
+          if (pass > 0) {
+            same_set = research_neighbours(tree, q, k, max_dist, nb, ws.searches[i]);
+          } else {
+            search_neighbours(tree, q, k, max_dist, nb, ws.searches[i]);
+          }
+        }
+        if ((!reused && !same_set) || reordered) {
           ws.plane_ok[i] = static_cast<int>(nb.points.size()) >= k &&
                            fit_plane(std::span<const Eigen::Vector3f>(nb.points.data(), k),
                                      params.plane_threshold_m, ws.planes[i]);
@@ -175,10 +216,10 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
     if (sys.count == 0) continue;  // this pass has nothing to fuse (FAST-LIO skips it)
 
     StateVector delta;
-    StateMatrix post_j;
-    ieskf_increment(x_prior, P_prior_inv, x, sys, params.laser_point_cov, delta, &post_j);
+    ieskf_increment(x_prior, P_prior_inv, x, sys, params.laser_point_cov, delta,
+                    &information_last_pass);
     const NavState x_next = boxplus(x, delta);
-    posterior = transport_covariance(x, x_next, post_j);
+    x_last_pass = x;
     have_posterior = true;
     last_sys = sys;
     x = x_next;
@@ -196,8 +237,8 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
   out.effective_points = last_sys.count;
   if (!have_posterior) return out;
   out.updated = true;
+  P = transport_covariance(x_last_pass, x, covariance_from_information(information_last_pass));
   x.R_w_i = so3::normalise(x.R_w_i);  // bound round-off drift over long runs
-  P = posterior;
   out.min_eig_position =
       min_eigenvalue(last_sys.HtH.block<3, 3>(kIdxP, kIdxP), &out.weak_axis_position);
   out.min_eig_rotation = min_eigenvalue(last_sys.HtH.block<3, 3>(kIdxR, kIdxR));

@@ -58,6 +58,14 @@ struct RegistrationOutcome {
 void search_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k, float max_dist,
                        map::KnnResult& nb, RegistrationWorkspace::Search& rec);
 
+/// search_neighbours() again for a point whose last search (`nb`, `rec`; tree unchanged since)
+/// was at rec.query: the same result, with the search radius cut to what the old (k+1)
+/// neighbours prove. Returns true when the k nearest are the same points in the same order as
+/// before (their plane fit then needs no repeat).
+[[nodiscard]] bool research_neighbours(const map::IkdTree& tree, const Eigen::Vector3f& q, int k,
+                                       float max_dist, map::KnnResult& nb,
+                                       RegistrationWorkspace::Search& rec);
+
 /// Turns `nb` (k neighbours searched at rec.query, tree unchanged since) into the k nearest of q
 /// without a search, when the move from rec.query provably cannot change the set: returns true
 /// and refreshes the distances and the order (`reordered` if it changed). Returns false when a

@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include "core/so3.hpp"
-#include "flight/sparse_propagation.hpp"
 
 namespace frlio::flight {
 
@@ -129,7 +128,7 @@ void ForwardPropagator::step_integrated(const core::ImuSample& prev, const core:
   const double dt_s = (cur.t_ns - current_.t_ns) * kNsToS;
   if (dt_s <= 0.0) return;
   const core::ImuInput u = core::midpoint_input(prev, cur, normaliser_);
-  propagate_with_covariance_sparse(current_, current_P_, u, dt_s, noise_);
+  core::propagate_with_covariance(current_, current_P_, u, dt_s, noise_);
   current_.t_ns = cur.t_ns;  // exact sample time (no rounding drift)
 }
 
@@ -179,8 +178,7 @@ std::optional<FlightOutput> ForwardPropagator::on_imu(const core::ImuSample& sam
     x = core::integrate(anchor_, u, age_s);
     x.t_ns = sample.t_ns;
     const core::PropagationJacobians J = core::propagation_jacobians(anchor_, u, age_s);
-    P = J.F_x * anchor_P_ * J.F_x.transpose() +
-        J.F_w * core::process_noise(noise_, age_s) * J.F_w.transpose();
+    P = core::propagate_covariance(anchor_P_, J, core::process_noise(noise_, age_s));
     current_ = x;
     current_P_ = P;
     while (buffer_.size() > 1) buffer_.pop_front();

@@ -172,5 +172,35 @@ TEST(ImuModel, ProcessNoiseConventions) {
   EXPECT_TRUE(P.isApprox(P.transpose()));
 }
 
+// The structured covariance step equals the dense products it replaces, and falls back to them
+// for a Jacobian of another structure.
+TEST(ImuModel, PropagateCovarianceEqualsDenseProducts) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto vec = [&] { return Eigen::Vector3d(n(rng), n(rng), n(rng)); };
+  for (int trial = 0; trial < 20; ++trial) {
+    NavState x;
+    x.R_w_i = so3::exp(vec());
+    x.v_w = vec();
+    x.b_g = 0.01 * vec();
+    x.b_a = 0.1 * vec();
+    x.g_w = Eigen::Vector3d(0.1 * n(rng), 0.1 * n(rng), -9.81);
+    StateMatrix A;
+    for (int r = 0; r < kStateDim; ++r)
+      for (int c = 0; c < kStateDim; ++c) A(r, c) = n(rng);
+    const StateMatrix P = A * A.transpose() * 1e-3 + StateMatrix::Identity() * 1e-6;
+    const ImuInput u{vec(), vec() + Eigen::Vector3d(0, 0, kG)};
+    ImuNoiseParams noise;
+    noise.continuous_time = trial % 2 == 0;
+    PropagationJacobians J = propagation_jacobians(x, u, 0.005);
+    if (trial >= 10) J.F_x(kIdxBg, kIdxP) = 0.3;  // not the model's structure: dense fallback
+    const Eigen::Matrix<double, 12, 12> Q = process_noise(noise, 0.005);
+    const StateMatrix dense = J.F_x * P * J.F_x.transpose() + J.F_w * Q * J.F_w.transpose();
+    const StateMatrix fast = propagate_covariance(P, J, Q);
+    EXPECT_LT((fast - dense).cwiseAbs().maxCoeff(), 1e-13 * dense.cwiseAbs().maxCoeff());
+    EXPECT_EQ(fast, fast.transpose());
+  }
+}
+
 }  // namespace
 }  // namespace frlio::core

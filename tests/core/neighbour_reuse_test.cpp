@@ -75,6 +75,48 @@ TEST(NeighbourReuse, ReusedNeighboursEqualAFreshSearch) {
   EXPECT_GT(searched_again, 100);
 }
 
+// A repeated search with the radius the old neighbours prove returns what a fresh search
+// returns (points, distances and the record for later reuse), and says truly whether the k
+// nearest are unchanged.
+TEST(NeighbourReuse, BoundedSearchAgainEqualsAFreshSearch) {
+  std::mt19937 rng(11);
+  const std::vector<Eigen::Vector3f> map_pts = make_map(rng);
+  map::IkdTreeParams tp;
+  tp.downsample_voxel_m = 0.2f;
+  map::IkdTree tree(tp);
+  tree.build(map_pts);
+  std::uniform_int_distribution<std::size_t> pick(0, map_pts.size() - 1);
+  std::normal_distribution<float> off(0.0f, 0.05f);
+  int same = 0, changed = 0;
+  for (const float max_dist : {2.236f, 0.25f, 0.0f}) {
+    for (const float step_m : {1e-3f, 2e-2f, 0.1f, 1.0f}) {
+      for (int t = 0; t < 300; ++t) {
+        const Eigen::Vector3f q0 =
+            map_pts[pick(rng)] + Eigen::Vector3f(off(rng), off(rng), off(rng));
+        map::KnnResult nb;
+        RegistrationWorkspace::Search rec;
+        search_neighbours(tree, q0, 5, max_dist, nb, rec);
+        const std::vector<Eigen::Vector3f> before = nb.points;
+        Eigen::Vector3f dir(off(rng), off(rng), off(rng));
+        const Eigen::Vector3f q1 = q0 + step_m * dir.normalized();
+        const bool unchanged = research_neighbours(tree, q1, 5, max_dist, nb, rec);
+        map::KnnResult fresh;
+        RegistrationWorkspace::Search fresh_rec;
+        search_neighbours(tree, q1, 5, max_dist, fresh, fresh_rec);
+        ASSERT_EQ(nb.points, fresh.points) << "step " << step_m << " max_dist " << max_dist;
+        ASSERT_EQ(nb.sq_dist_m2, fresh.sq_dist_m2);
+        ASSERT_EQ(rec.query, fresh_rec.query);
+        ASSERT_EQ(rec.kth_m, fresh_rec.kth_m);
+        ASSERT_EQ(rec.next_m, fresh_rec.next_m);
+        ASSERT_EQ(unchanged, before.size() == 5 && nb.points == before);
+        ++(unchanged ? same : changed);
+      }
+    }
+  }
+  EXPECT_GT(same, 500);
+  EXPECT_GT(changed, 500);
+}
+
 TEST(NeighbourReuse, IncompleteSetsAreNeverReused) {
   map::IkdTree tree;
   tree.build(std::vector<Eigen::Vector3f>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
