@@ -9,7 +9,8 @@
 # Environment: ACC_DURATION (s, default 20), ACC_HEADLINE_DURATION (s, default 60),
 #   ACC_SCENES, ACC_TRAJECTORIES (space-separated; default: all the simulator has),
 #   ACC_JOBS (flights processed in parallel, default 1), ACC_SEED (default 1),
-#   ACC_OUT (default results/accuracy), ACC_KEEP=1 keeps the bags.
+#   ACC_OUT (default results/accuracy), ACC_KEEP=1 keeps the bags, ACC_CONFIG (a YAML for
+#   `frlio replay --config`; default: the built-in config/mid360.yaml).
 set -euo pipefail
 build="${1:-build}"
 frlio="$build/apps/frlio"
@@ -39,7 +40,8 @@ run_one() {
     return 0
   fi
   local rc=0
-  "$frlio" replay "$dir/bag" --quiet --out "$dir/replay" > "$dir/replay.log" 2>&1 || rc=$?
+  "$frlio" replay "$dir/bag" --quiet ${ACC_CONFIG:+--config "$ACC_CONFIG"} --out "$dir/replay" \
+    > "$dir/replay.log" 2>&1 || rc=$?
   if [ "$rc" -eq 0 ]; then
     "$frlio" eval --est "$dir/replay/trajectory.tum" --gt "$dir/bag/ground_truth_imu.tum" \
       --no-plots --out "$dir/eval" > "$dir/eval.log" 2>&1 || rc=$?
