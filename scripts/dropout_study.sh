@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Drift and re-convergence across a 1.5 s LiDAR dropout placed at seven start times of the 60 s
+# arena figure-eight (seed 1, the demo's flight) and at 30 s on three other seeds: simulate,
+# replay deterministically with the flight layer, evaluate. One line per case.
+# Usage: scripts/dropout_study.sh build/apps/frlio OUTDIR   (~2 min on one core)
+set -euo pipefail
+frlio="$1"
+out="$2"
+mkdir -p "$out"
+
+run() {
+  local seed="$1" start="$2"
+  local dir="$out/seed${seed}_start${start}"
+  local end
+  end="$(awk "BEGIN{print $start + 1.5}")"
+  "$frlio" sim --scene arena --trajectory figure8 --duration 60 --seed "$seed" --quiet \
+    --lidar-dropout "$start:1.5" --out "$dir/flight" > /dev/null
+  "$frlio" replay "$dir/flight" --flight --quiet --no-cloud --out "$dir/replay" > /dev/null
+  "$frlio" eval --est "$dir/replay/odometry.tum" --label flight-ready \
+    --gt "$dir/flight/ground_truth_imu.tum" --dropout "$start:$end" --out "$dir/eval" \
+    > "$dir/eval.txt"
+  local drift reconverge
+  drift="$(grep 'Dropout 1 drift' "$dir/eval.txt" | awk -F'|' '{gsub(/ /, "", $3); print $3}')"
+  reconverge="$(grep 'Dropout 1 re-convergence' "$dir/eval.txt" |
+    awk -F'|' '{gsub(/ /, "", $3); print $3}')"
+  echo "seed $seed, dropout at $start s: drift $drift m, re-convergence $reconverge s"
+}
+
+for start in 15 20 25 30 35 40 45; do run 1 "$start"; done
+for seed in 2 3 4; do run "$seed" 30; done
