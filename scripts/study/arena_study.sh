@@ -3,9 +3,9 @@
 # (figure8 seeds 11-14, hover 21-22, yaw_sweep 31-32, aggressive 41-42; 20-30 s) and one warehouse
 # figure8 (seed 51). Prints ATE RMSE, RPE(1 s) RMSE (cm) and per-scan CPU p50 (ms) per flight and
 # the means. The flights are simulated once into OUTDIR/flights and reused.
-# Usage: scripts/arena_study.sh build/apps/frlio CONFIG.yaml OUTDIR/TAG   (~1 min on one core)
+# Usage: scripts/study/arena_study.sh BUILD_DIR CONFIG.yaml OUTDIR/TAG   (~1 min on one core)
 set -uo pipefail
-frlio="$1"
+frlio="$1/apps/frlio"
 config="$2"
 out="$3"
 flights="$(dirname "$out")/flights"

@@ -2,9 +2,9 @@
 # Drift and re-convergence across a 1.5 s LiDAR dropout placed at seven start times of the 60 s
 # arena figure-eight (seed 1, the demo's flight) and at 30 s on three other seeds: simulate,
 # replay deterministically with the flight layer, evaluate. One line per case.
-# Usage: scripts/dropout_study.sh build/apps/frlio OUTDIR   (~2 min on one core)
+# Usage: scripts/study/dropout_study.sh BUILD_DIR OUTDIR   (~2 min on one core)
 set -euo pipefail
-frlio="$1"
+frlio="$1/apps/frlio"
 out="$2"
 mkdir -p "$out"
 
