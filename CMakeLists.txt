@@ -12,8 +12,36 @@ option(FRLIO_WITH_DDS "Build the CycloneDDS transport (frlio::dds) and live comm
 option(FRLIO_WITH_ROS1 "Read ROS 1 bags through Debian's librosbag-storage" ON)
 option(FRLIO_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 set(FRLIO_SANITIZER "" CACHE STRING "Sanitizer for every target: thread | address | undefined | empty")
-set(FRLIO_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
-    "Real recordings used by parser tests (tests skip when absent)")
+# Real recordings used by the parser tests (they skip when absent). The workplace keeps them in
+# shared/ beside the checkout; a clone elsewhere (a CI clone in /tmp) finds them through the
+# FRLIO_SHARED_DATA_DIR environment variable, an ancestor's shared/, or /work/shared, the
+# workplace's fixed location. -DFRLIO_SHARED_DATA_DIR=... overrides all of them.
+if(NOT DEFINED CACHE{FRLIO_SHARED_DATA_DIR})
+  set(frlio_data_candidates "")
+  if(DEFINED ENV{FRLIO_SHARED_DATA_DIR})
+    list(APPEND frlio_data_candidates "$ENV{FRLIO_SHARED_DATA_DIR}")
+  endif()
+  set(frlio_dir "${PROJECT_SOURCE_DIR}")
+  while(NOT frlio_dir STREQUAL "/" AND NOT frlio_dir STREQUAL "")
+    get_filename_component(frlio_dir "${frlio_dir}" DIRECTORY)
+    list(APPEND frlio_data_candidates "${frlio_dir}/shared/data/real")
+  endwhile()
+  list(APPEND frlio_data_candidates "/work/shared/data/real")
+  set(frlio_data_dir "${PROJECT_SOURCE_DIR}/../shared/data/real")
+  foreach(candidate IN LISTS frlio_data_candidates)
+    if(IS_DIRECTORY "${candidate}")
+      set(frlio_data_dir "${candidate}")
+      break()
+    endif()
+  endforeach()
+  set(FRLIO_SHARED_DATA_DIR "${frlio_data_dir}" CACHE PATH
+      "Real recordings used by the parser tests (they skip when absent)")
+endif()
+if(IS_DIRECTORY "${FRLIO_SHARED_DATA_DIR}")
+  message(STATUS "Real recordings for the parser tests: ${FRLIO_SHARED_DATA_DIR}")
+else()
+  message(STATUS "Real recordings not found (${FRLIO_SHARED_DATA_DIR}): their tests skip")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FrlioHelpers)
