@@ -32,21 +32,40 @@ std::vector<Eigen::Vector3f> make_map(std::mt19937& rng) {
   return pts;
 }
 
+// make_map() in a tree on its 0.2 m voxels, and queries near its points.
+struct MapAndQueries {
+  std::mt19937 rng;
+  std::vector<Eigen::Vector3f> map_pts;
+  map::IkdTree tree;
+  std::uniform_int_distribution<std::size_t> pick;
+  std::normal_distribution<float> off{0.0f, 0.05f};
+
+  explicit MapAndQueries(unsigned seed)
+      : rng(seed), map_pts(make_map(rng)), tree(voxel_params()), pick(0, map_pts.size() - 1) {
+    tree.build(map_pts);
+  }
+  static map::IkdTreeParams voxel_params() {
+    map::IkdTreeParams tp;
+    tp.downsample_voxel_m = 0.2f;
+    return tp;
+  }
+  Eigen::Vector3f query() {
+    return map_pts[pick(rng)] + Eigen::Vector3f(off(rng), off(rng), off(rng));
+  }
+  Eigen::Vector3f moved(const Eigen::Vector3f& q, float step_m) {
+    const Eigen::Vector3f dir(off(rng), off(rng), off(rng));
+    return q + step_m * dir.normalized();
+  }
+};
+
 TEST(NeighbourReuse, ReusedNeighboursEqualAFreshSearch) {
-  std::mt19937 rng(7);
-  const std::vector<Eigen::Vector3f> map_pts = make_map(rng);
-  map::IkdTreeParams tp;
-  tp.downsample_voxel_m = 0.2f;
-  map::IkdTree tree(tp);
-  tree.build(map_pts);
-  std::uniform_int_distribution<std::size_t> pick(0, map_pts.size() - 1);
-  std::normal_distribution<float> off(0.0f, 0.05f);
+  MapAndQueries m(7);
+  const map::IkdTree& tree = m.tree;
   int reused = 0, searched_again = 0;
   for (const float max_dist : {2.236f, 0.25f, 0.0f}) {
     for (const float step_m : {1e-4f, 2e-3f, 2e-2f, 0.1f}) {
       for (int t = 0; t < 400; ++t) {
-        const Eigen::Vector3f q0 =
-            map_pts[pick(rng)] + Eigen::Vector3f(off(rng), off(rng), off(rng));
+        const Eigen::Vector3f q0 = m.query();
         map::KnnResult nb;
         RegistrationWorkspace::Search rec;
         search_neighbours(tree, q0, 5, max_dist, nb, rec);
@@ -55,8 +74,7 @@ TEST(NeighbourReuse, ReusedNeighboursEqualAFreshSearch) {
         ASSERT_EQ(nb.points, direct.points);  // the (k+1)-search keeps the k-search's answer
         ASSERT_EQ(nb.sq_dist_m2, direct.sq_dist_m2);
 
-        Eigen::Vector3f dir(off(rng), off(rng), off(rng));
-        const Eigen::Vector3f q1 = q0 + step_m * dir.normalized();
+        const Eigen::Vector3f q1 = m.moved(q0, step_m);
         bool reordered = false;
         if (!reuse_neighbours(q1, 5, max_dist, rec, nb, reordered)) {
           ++searched_again;
@@ -79,26 +97,18 @@ TEST(NeighbourReuse, ReusedNeighboursEqualAFreshSearch) {
 // returns (points, distances and the record for later reuse), and says truly whether the k
 // nearest are unchanged.
 TEST(NeighbourReuse, BoundedSearchAgainEqualsAFreshSearch) {
-  std::mt19937 rng(11);
-  const std::vector<Eigen::Vector3f> map_pts = make_map(rng);
-  map::IkdTreeParams tp;
-  tp.downsample_voxel_m = 0.2f;
-  map::IkdTree tree(tp);
-  tree.build(map_pts);
-  std::uniform_int_distribution<std::size_t> pick(0, map_pts.size() - 1);
-  std::normal_distribution<float> off(0.0f, 0.05f);
+  MapAndQueries m(11);
+  const map::IkdTree& tree = m.tree;
   int same = 0, changed = 0;
   for (const float max_dist : {2.236f, 0.25f, 0.0f}) {
     for (const float step_m : {1e-3f, 2e-2f, 0.1f, 1.0f}) {
       for (int t = 0; t < 300; ++t) {
-        const Eigen::Vector3f q0 =
-            map_pts[pick(rng)] + Eigen::Vector3f(off(rng), off(rng), off(rng));
+        const Eigen::Vector3f q0 = m.query();
         map::KnnResult nb;
         RegistrationWorkspace::Search rec;
         search_neighbours(tree, q0, 5, max_dist, nb, rec);
         const std::vector<Eigen::Vector3f> before = nb.points;
-        Eigen::Vector3f dir(off(rng), off(rng), off(rng));
-        const Eigen::Vector3f q1 = q0 + step_m * dir.normalized();
+        const Eigen::Vector3f q1 = m.moved(q0, step_m);
         const bool unchanged = research_neighbours(tree, q1, 5, max_dist, nb, rec);
         map::KnnResult fresh;
         RegistrationWorkspace::Search fresh_rec;
