@@ -223,8 +223,12 @@ TEST(DdsPubSub, SecondProcessOverLoopbackWire) {
   // Discovery is asymmetric: the writer can match the reader before the reader has matched the
   // writer, and a keep-last-10 writer then only retransmits its last 10 samples. So the child
   // starts publishing when the parent's reader has matched too (a byte on a pipe).
+  // Reliable keep-last-10 (the ROS default) is not lossless: under load the writer may overwrite
+  // a sample the reader has not acknowledged yet, or the reader one not taken yet (a clean-clone
+  // run once got 49 of 50). Both histories hold every sample here, so none can be lost.
   const ParticipantOptions opts = test::loopback_options();
   constexpr int kCount = 50;
+  const QosProfile lossless{Reliability::kReliable, Durability::kVolatile, kCount};
   int go[2];
   ASSERT_EQ(pipe(go), 0);
   const pid_t child = fork();
@@ -234,7 +238,7 @@ TEST(DdsPubSub, SecondProcessOverLoopbackWire) {
     int rc = 1;
     {
       Participant p(opts);
-      Publisher pub(p, "/odom", "nav_msgs/msg/Odometry");
+      Publisher pub(p, "/odom", "nav_msgs/msg/Odometry", lossless);
       char byte = 0;
       if (pub.wait_for_subscribers(10s).ok && read(go[0], &byte, 1) == 1) {
         rc = 0;
@@ -250,7 +254,7 @@ TEST(DdsPubSub, SecondProcessOverLoopbackWire) {
   std::vector<io::msg::Odometry> got;
   {
     Participant p(opts);
-    Subscriber sub(p, "/odom", "nav_msgs/msg/Odometry");
+    Subscriber sub(p, "/odom", "nav_msgs/msg/Odometry", lossless);
     EXPECT_TRUE(sub.wait_for_publishers(10s).ok);
     const char byte = 1;
     // A failed wait still releases the child. The parent's own read end stays open until after
