@@ -9,7 +9,7 @@ namespace {
 
 // Bᵀ A B for a B that is the identity outside its SO(3) and S² diagonal blocks (an error
 // Jacobian or its inverse): those block rows and columns of A are transformed, the rest is
-// copied — ~30× fewer operations than two dense 23×23 products.
+// copied — ~20× fewer operations than two dense 23×23 products.
 template <int Size>
 void transform_block(StateMatrix& M, const StateMatrix& B, int at) {
   const Eigen::Matrix<double, Size, Size> b = B.block<Size, Size>(at, at);
