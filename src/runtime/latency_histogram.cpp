@@ -15,6 +15,14 @@ double percentile_us(const std::vector<int64_t>& sorted, double q) {
   const std::size_t idx = std::min(sorted.size() - 1, rank == 0 ? 0 : rank - 1);
   return static_cast<double>(sorted[idx]) * 1e-3;
 }
+
+// Lower edge of a log bin (bin ≥ kSubBins) in unsigned arithmetic: one past the last bin is
+// 2^63, which int64_t cannot hold.
+uint64_t log_bin_low(int bin, int sub_bins) {
+  const int e = (bin - sub_bins) / sub_bins;  // bin_of's shift
+  const int m = (bin - sub_bins) % sub_bins + sub_bins;
+  return uint64_t(m) << e;
+}
 }  // namespace
 
 LatencyHistogram::LatencyHistogram() : log_bins_(kBins, 0) {}
@@ -32,17 +40,12 @@ int LatencyHistogram::bin_of(int64_t ns) {
 }
 
 int64_t LatencyHistogram::bin_low_ns(int bin) {
-  if (bin < kSubBins) return bin;
-  const int e = (bin - kSubBins) / kSubBins;
-  const int m = (bin - kSubBins) % kSubBins + kSubBins;
-  return static_cast<int64_t>(uint64_t(m) << e);
+  return bin < kSubBins ? bin : static_cast<int64_t>(log_bin_low(bin, kSubBins));
 }
 
 int64_t LatencyHistogram::bin_high_ns(int bin) {
-  if (bin < kSubBins) return bin;
-  const int e = (bin - kSubBins) / kSubBins;
-  const int m = (bin - kSubBins) % kSubBins + kSubBins;
-  return static_cast<int64_t>((uint64_t(m + 1) << e) - 1);
+  // The next bin starts right after this one.
+  return bin < kSubBins ? bin : static_cast<int64_t>(log_bin_low(bin + 1, kSubBins) - 1);
 }
 
 void LatencyHistogram::record_ns(int64_t ns) {

@@ -2,7 +2,6 @@
 // recorded samples, log-binned ones (≤ 0.8 % high) after that, in memory that never grows.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
