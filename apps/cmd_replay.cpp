@@ -36,6 +36,7 @@ struct ReplayArgs {
   runtime::ImuThreadParams imu_thread = output::FlightReplayOptions{}.imu_thread;
   double player_spin_us = 200;
   bool player_fifo = true;
+  std::optional<int> player_cpu;  // nothing: the IMU thread's CPU
 };
 
 /// Progress bar on stderr (redrawn in place on a terminal, a line per 10 % otherwise).
@@ -76,6 +77,7 @@ int run_flight(const ReplayArgs& args, const io::FrlioConfig& config) {
   opt.imu_thread = args.imu_thread;
   opt.player_spin_tail_ns = static_cast<int64_t>(args.player_spin_us * 1e3);
   opt.player_fifo = args.player_fifo;
+  opt.player_cpu = args.player_cpu;
   auto bar = std::make_shared<ProgressBar>();
   if (!args.quiet) opt.progress = [bar](double f) { bar->update(f, 0); };
   opt.log = [](const std::string& line) {
@@ -197,6 +199,12 @@ void add_replay_command(CLI::App& app, CommandStatus& status) {
                 "With --realtime: run the bag player under SCHED_FIFO (default, below the IMU "
                 "thread), so machine load does not delay the arrivals: it stands in for a sensor's "
                 "clock");
+  cmd->add_option("--player-cpu", args->player_cpu,
+                  "With --realtime: pin the bag player to this CPU (-1 = not pinned); on the IMU "
+                  "thread's CPU (the default), a sample wakes the blocked IMU thread without a "
+                  "cross-CPU wake-up")
+      ->check(CLI::Range(-1, 1023))
+      ->default_str("the IMU thread's CPU");
   cmd->callback([args, &status] {
     try {
       status.exit_code = run(*args);

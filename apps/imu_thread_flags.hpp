@@ -19,7 +19,10 @@ inline void add_imu_thread_flags(CLI::App* cmd, runtime::ImuThreadParams& params
                 when +
                     "SCHED_FIFO for the IMU thread (default; needs root or CAP_SYS_NICE, a "
                     "refusal is logged and the thread runs normally)");
-  cmd->add_option("--imu-cpu", params.cpu, when + "pin the IMU thread to this CPU");
+  cmd->add_option("--imu-cpu", params.cpu,
+                  when + "pin the IMU thread to this CPU (-1 = not pinned)")
+      ->check(CLI::Range(-1, 1023))
+      ->capture_default_str();
   cmd->add_option_function<double>(
          "--imu-spin-us",
          [&params](double us) { params.spin_window_ns = static_cast<int64_t>(us * 1e3); },

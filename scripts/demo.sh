@@ -34,9 +34,11 @@ wait_all
 
 # The real-time replays run one after another, each alone on the machine: two at once on 2 cores
 # measure the contention, not the runtime. The IMU thread runs under SCHED_FIFO (a refusal is
-# reported in the run report) and polls ± ${imu_spin_us} µs around each expected sample; the bag
-# player, which stands in for the sensor's clock, runs under SCHED_FIFO below it.
-imu_spin_us="${DEMO_IMU_SPIN_US:-500}"
+# reported in the run report) and blocks between samples; the bag player, which stands in for the
+# sensor's clock, runs under SCHED_FIFO below it on the same CPU (the last one), so a pushed sample
+# wakes the IMU thread without a cross-CPU wake-up. DEMO_IMU_SPIN_US > 0 polls around each
+# expected sample instead (the earlier default, 500).
+imu_spin_us="${DEMO_IMU_SPIN_US:-0}"
 realtime=(--realtime --imu-fifo --player-fifo --imu-spin-us "$imu_spin_us" --quiet --no-cloud)
 log "replaying: flight-ready (real time, threaded; ${duration} s each, one after the other)"
 "$frlio" replay "$out/flight" "${realtime[@]}" --out "$out/ready" > "$out/ready.log"

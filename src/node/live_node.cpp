@@ -11,6 +11,7 @@
 #include "output/flight_replay.hpp"
 #include "pipeline/bag_source.hpp"
 #include "pipeline/config_bridge.hpp"
+#include "runtime/cpu_pinning.hpp"
 
 namespace frlio::node {
 
@@ -148,6 +149,11 @@ void LiveNode::start() {
   window_start_ns_ = runtime::wall_now_ns();
   runtime_->start();
   imu_thread_ = std::thread([this] { imu_loop(); });
+  if (options_.imu_thread.cpu >= 0) {
+    reader_setup_ = runtime::pin_thread(imu_thread_.native_handle(), options_.imu_thread.cpu)
+                        ? "; IMU reader on CPU " + std::to_string(options_.imu_thread.cpu)
+                        : "; IMU reader: CPU pinning refused";
+  }
   lidar_thread_ = std::thread([this] { lidar_loop(); });
   diagnostics_thread_ = std::thread([this] { diagnostics_loop(); });
 }

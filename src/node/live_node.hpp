@@ -48,6 +48,8 @@ struct LiveNodeOptions {
   double diagnostics_period_s = 1.0;
   /// SCHED_FIFO for the runtime's IMU thread when permitted (a refusal: normal scheduling, said
   /// by imu_thread_setup() and the run report); blocking between samples (DDS arrivals jitter).
+  /// With a CPU (cpu >= 0) the node's IMU reader is pinned there too, so its push wakes the IMU
+  /// thread on the same CPU (no cross-CPU wake-up on the latency path).
   runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = -1, .spin_window_ns = 0};
   /// Also receives every runtime output after the DDS write (tests, recording). Not owned.
   runtime::OutputSink* observer = nullptr;
@@ -75,8 +77,11 @@ class LiveNode {
   /// except the node's own).
   void stop();
 
-  /// After start(): how the IMU thread runs (FlightRuntime::imu_thread_setup()).
-  [[nodiscard]] std::string imu_thread_setup() const { return runtime_->imu_thread_setup(); }
+  /// After start(): how the IMU thread runs (FlightRuntime::imu_thread_setup()), and where the
+  /// IMU reader feeding it runs.
+  [[nodiscard]] std::string imu_thread_setup() const {
+    return runtime_->imu_thread_setup() + reader_setup_;
+  }
   /// Current status over the last diagnostics window (any thread).
   [[nodiscard]] NodeStatus status() const;
   /// Valid after stop().
@@ -104,6 +109,7 @@ class LiveNode {
   bool stopped_ = false;
   std::mutex stop_mutex_;
   std::thread imu_thread_, lidar_thread_, diagnostics_thread_;
+  std::string reader_setup_;  // after start(): where the IMU reader was pinned, if asked
 
   mutable std::mutex status_mutex_;  // the last closed window
   NodeStatus last_status_;

@@ -1,6 +1,8 @@
 // run_flight_replay: wiring of BagSource → runtime → RecordingSink.
 #include "output/flight_replay.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,17 @@
 #include "runtime/flight_runtime.hpp"
 
 namespace frlio::output {
+
+int last_cpu() {
+  // The highest CPU this process may run on (a container's cpuset need not start at 0).
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) != 0) return 0;
+  for (int cpu = CPU_SETSIZE - 1; cpu > 0; --cpu) {
+    if (CPU_ISSET(cpu, &set)) return cpu;
+  }
+  return 0;
+}
 
 runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
   runtime::RuntimeParams p;
@@ -54,14 +67,17 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
     runtime::FlightRuntime rt(pipeline_params, params, sink);
     rt.start();
     if (options.log) {
+      const int player_cpu = options.player_cpu.value_or(options.imu_thread.cpu);
       options.log("IMU thread: " + rt.imu_thread_setup() + "; player: " +
                   (options.player_fifo ? "SCHED_FIFO requested (below the IMU thread)"
-                                       : "normal scheduling"));
+                                       : "normal scheduling") +
+                  (player_cpu >= 0 ? ", on CPU " + std::to_string(player_cpu) : ""));
     }
     runtime::PlayerOptions player_options;
     player_options.rate = options.rate;
     player_options.spin_tail_ns = options.player_spin_tail_ns;
     player_options.fifo = options.player_fifo;
+    player_options.cpu = options.player_cpu.value_or(options.imu_thread.cpu);
     player_options.progress = options.progress;
     const runtime::PlayerStats player = runtime::play_bag(source, rt, player_options);
     rt.stop();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "io/config/frlio_config.hpp"
@@ -11,6 +12,10 @@
 
 namespace frlio::output {
 
+/// The highest-numbered CPU this process may use (0 on one CPU): where the real-time pair (the
+/// player and the IMU thread) runs by default.
+[[nodiscard]] int last_cpu();
+
 struct FlightReplayOptions {
   std::string bag_path;
   io::FrlioConfig config;
@@ -18,15 +23,19 @@ struct FlightReplayOptions {
   bool realtime = false;  ///< play at recorded timing into the threaded runtime
   double rate = 1.0;      ///< realtime speed factor
   bool record_clouds = true;
-  /// realtime: SCHED_FIFO when permitted, and polling ±500 µs around each expected arrival: a
-  /// wake-up from a sleep is 50 µs median and up to ms late on a VM; ±500 µs took 98 % of the
-  /// samples by polling here, for ~10 % of one core.
-  runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = -1, .spin_window_ns = 500'000};
+  /// realtime: SCHED_FIFO when permitted, pinned to the last CPU together with the player, and
+  /// blocking between samples: a push then wakes the IMU thread on the CPU it runs on. Waking a
+  /// thread on another (idle) CPU costs 50 µs median and up to ms on a VM; polling around each
+  /// expected arrival instead (spin_window_ns > 0) costs ~10 % of a core and still misses late
+  /// arrivals (docs/RESULTS.md, session 6).
+  runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = last_cpu(), .spin_window_ns = 0};
   int64_t player_spin_tail_ns = 200'000;  ///< realtime: the player polls this long before a due
                                           ///< message instead of sleeping
   /// realtime: the player thread under SCHED_FIFO when permitted (it stands in for a sensor's
   /// clock, which machine load does not delay).
   bool player_fifo = true;
+  /// realtime: the player's CPU; nothing = the IMU thread's (imu_thread.cpu), -1 = not pinned.
+  std::optional<int> player_cpu;
   std::function<void(double)> progress;
   /// realtime: gets one line about how the real-time threads run, once they do.
   std::function<void(const std::string&)> log;

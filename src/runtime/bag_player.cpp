@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "runtime/cpu_pinning.hpp"
+
 namespace frlio::runtime {
 
 namespace {
@@ -146,12 +148,15 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
   if (!(rate > 0)) throw std::invalid_argument("play_bag: rate must be > 0");
   const TimerSlack slack(1'000);
   const FifoScope fifo(options.fifo);
+  const ScopedCpuPin pin(options.cpu);
   const auto spin_tail = std::chrono::nanoseconds(std::max<int64_t>(0, options.spin_tail_ns));
   int64_t late = 0;
   PlayerStats stats;
   stats.fifo = fifo.active();
   if (options.fifo && !fifo.active())
     stats.notes = "player SCHED_FIFO not permitted (" + fifo.error() + ")";
+  if (options.cpu >= 0 && !pin.active())
+    stats.notes += std::string(stats.notes.empty() ? "" : "; ") + "player CPU pinning refused";
   ReadAhead reader(source, options.progress);
   pipeline::SourceMessage msg;
   bool first = true;

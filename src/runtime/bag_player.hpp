@@ -30,6 +30,10 @@ struct PlayerOptions {
   /// delay it: it then stands in for a sensor's hardware clock. A refusal is reported in
   /// PlayerStats::notes.
   bool fifo = false;
+  /// >= 0: pin the player to this CPU while playing. On the IMU thread's CPU, with the IMU thread
+  /// blocking (spin window 0), a push wakes it on the same CPU: no cross-CPU wake-up, which on a
+  /// VM means waking an idle virtual CPU (tens to hundreds of µs).
+  int cpu = -1;
   std::function<void(double)> progress;  ///< gets the fraction read now and then
 };
 

@@ -32,11 +32,23 @@ class BoundedQueue {
     cv_.notify_one();
   }
 
-  /// Waits up to `timeout` for an element; nothing when closed and empty or on timeout.
+  /// Waits up to `timeout` for an element; nothing when closed and empty, on timeout, or when
+  /// woken by wake().
   std::optional<T> pop_for(std::chrono::microseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, timeout, [&] { return !items_.empty() || closed_; });
+    cv_.wait_for(lock, timeout, [&] { return !items_.empty() || closed_ || woken_; });
+    woken_ = false;
     return pop_locked();
+  }
+
+  /// Ends a waiting pop_for() early (or the next one, if none waits), without an element: lets
+  /// another thread give the consumer other work between elements.
+  void wake() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      woken_ = true;
+    }
+    cv_.notify_one();
   }
 
   /// An element if one is queued, without waiting.
@@ -90,6 +102,7 @@ class BoundedQueue {
   std::condition_variable cv_;
   std::deque<T> items_;
   bool closed_ = false;
+  bool woken_ = false;
   uint64_t dropped_ = 0;
   uint64_t pushed_ = 0;
   std::atomic<std::size_t> size_hint_{0};

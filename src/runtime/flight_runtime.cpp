@@ -8,6 +8,8 @@
 #include <cstring>
 #include <future>
 
+#include "runtime/cpu_pinning.hpp"
+
 namespace frlio::runtime {
 
 namespace {
@@ -105,10 +107,7 @@ void FlightRuntime::stop() {
 
 void FlightRuntime::configure_imu_thread() {
   if (params_.imu_thread.cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(params_.imu_thread.cpu, &set);
-    pinned_ = pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
+    pinned_ = pin_current_thread(params_.imu_thread.cpu);
     if (!pinned_) notes_ += "CPU pinning refused; ";
   }
   if (params_.imu_thread.fifo) {
@@ -149,7 +148,13 @@ std::optional<FlightRuntime::TimedImu> FlightRuntime::next_imu() {
   constexpr auto kIdleWait = std::chrono::milliseconds(50);
   taken_by_polling_ = false;
   if (params_.imu_thread.spin_window_ns <= 0 || arrival_period_ns_ <= 0) {
-    return imu_queue_.pop_for(kIdleWait);
+    // Blocking: the mapping thread wakes us when it publishes an anchor (see on_scan), so the
+    // re-integration runs between samples rather than on the next sample's latency path.
+    std::optional<TimedImu> item = imu_queue_.pop_for(kIdleWait);
+    if (!item && params_.mode == OutputMode::kImuRate && apply_new_anchor()) {
+      ++anchors_while_waiting_;
+    }
+    return item;
   }
   if (auto item = imu_queue_.try_pop()) return item;
   const int64_t due_ns = scheduled_arrival_ns_ + static_cast<int64_t>(arrival_period_ns_);
@@ -259,6 +264,8 @@ void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
     if (params_.mode == OutputMode::kImuRate) {
       anchors_.publish(AnchorMessage{scan.result.state, scan.result.covariance,
                                      pipeline_->estimator().accel_normaliser(), wall_now_ns()});
+      // A polling IMU thread picks the anchor up before it polls; a blocked one is woken for it.
+      if (params_.imu_thread.spin_window_ns <= 0) imu_queue_.wake();
     } else {
       const flight::FlightOutput out = baseline_output(scan);
       sink_.on_odometry(out, 0);

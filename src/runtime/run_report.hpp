@@ -51,7 +51,8 @@ struct RunReport {
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
   uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_thread.spin_window_ns > 0)
-  /// Anchors applied between samples (when polling starts), off any sample's latency path.
+  /// Anchors applied between samples (when polling starts, or a blocked IMU thread is woken for
+  /// one), off any sample's latency path.
   uint64_t anchors_while_waiting = 0;
   std::string notes;  ///< e.g. "SCHED_FIFO not permitted"
 };

@@ -1,11 +1,12 @@
-// BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange, ChunkedVector, the IMU thread's
-// polling wait.
+// BoundedQueue, LatencyHistogram, PathBuilder, AnchorExchange, ChunkedVector, CPU pinning, the
+// IMU thread's polling wait.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "runtime/anchor_exchange.hpp"
 #include "runtime/bounded_queue.hpp"
 #include "runtime/chunked_vector.hpp"
+#include "runtime/cpu_pinning.hpp"
 #include "runtime/flight_runtime.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/path_builder.hpp"
@@ -63,6 +65,58 @@ TEST(BoundedQueue, TryPopAndTheLockFreeHint) {
   EXPECT_TRUE(q.maybe_has_items());
   EXPECT_EQ(*q.try_pop(), 7);
   EXPECT_FALSE(q.maybe_has_items());
+}
+
+TEST(BoundedQueue, WakeEndsAWaitWithoutAnElementAndKeepsWhatIsQueued) {
+  BoundedQueue<int> q(8);
+  // A wake() with nobody waiting ends the next wait at once, without an element.
+  q.wake();
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(q.pop_for(std::chrono::seconds(30)).has_value());
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
+  // A waiting consumer is woken by another thread, long before its timeout.
+  std::optional<int> got = 42;
+  std::thread consumer([&] { got = q.pop_for(std::chrono::seconds(30)); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto t1 = std::chrono::steady_clock::now();
+  q.wake();
+  consumer.join();
+  EXPECT_FALSE(got.has_value());
+  EXPECT_LT(std::chrono::steady_clock::now() - t1, std::chrono::seconds(20));
+  // Elements queued when woken are still delivered, in order, and the wake is used up.
+  q.push(1);
+  q.wake();
+  q.push(2);
+  EXPECT_EQ(q.pop_for(std::chrono::seconds(1)), std::optional<int>(1));
+  EXPECT_EQ(q.pop_for(std::chrono::seconds(1)), std::optional<int>(2));
+  EXPECT_FALSE(q.pop_for(std::chrono::milliseconds(10)).has_value());  // a timeout, not a wake
+  EXPECT_EQ(q.pushed(), 2u);
+  EXPECT_EQ(q.dropped(), 0u);
+}
+
+TEST(CpuPinning, ScopedPinRunsOnTheCpuAndRestoresTheSetAfter) {
+  cpu_set_t before;
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof(before), &before), 0);
+  int last = -1;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &before)) last = cpu;
+  }
+  ASSERT_GE(last, 0);
+  {
+    const ScopedCpuPin pin(last);
+    ASSERT_TRUE(pin.active());
+    EXPECT_EQ(sched_getcpu(), last);
+    cpu_set_t during;
+    ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof(during), &during), 0);
+    EXPECT_EQ(CPU_COUNT(&during), 1);
+  }
+  cpu_set_t after;
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof(after), &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&before, &after));
+  // Refusals are reported, not thrown; a negative CPU means "do not pin".
+  EXPECT_FALSE(pin_current_thread(CPU_SETSIZE));
+  EXPECT_FALSE(pin_current_thread(-1));
+  EXPECT_FALSE(ScopedCpuPin(-1).active());
 }
 
 TEST(ChunkedVector, AppendsWithoutMovingWhatIsStored) {

@@ -1,7 +1,10 @@
 // The threaded runtime produces the same corrected states as the deterministic runtime on the
 // same input; IMU-rate mode outputs every IMU sample after the first anchor; baseline mode one
 // output per scan with zero twist.
+#include <algorithm>
+#include <chrono>
 #include <mutex>
+#include <thread>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
@@ -120,6 +123,50 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   }
   for (int64_t a : det_rec.arrival_wall_ns) ASSERT_EQ(a, 0);
   EXPECT_EQ(r.imu_to_publish.count, r.outputs);
+}
+
+TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {
+  // Paced at 4x real time, the IMU thread (blocking between samples) is asleep when most anchors
+  // are published: it is woken for them, so they are applied off every sample's latency path.
+  const sim::SimulatedFlight& f = flight_fixture();
+  RuntimeParams params;
+  params.imu_thread.spin_window_ns = 0;
+  Recorder det_rec, thr_rec;
+  {
+    DeterministicRuntime det(pipeline_params(), params, det_rec);
+    feed(f, det);
+    det.finish();
+  }
+  FlightRuntime thr(pipeline_params(), params, thr_rec);
+  thr.start();
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int64_t t0_ns = std::min(f.imu_receive_ns.front(), f.lidar_receive_ns.front());
+  std::size_t i = 0, l = 0;
+  while (i < f.imu.size() || l < f.lidar.size()) {
+    const bool take_imu =
+        l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
+    const int64_t receive_ns = take_imu ? f.imu_receive_ns[i] : f.lidar_receive_ns[l];
+    std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds((receive_ns - t0_ns) / 4));
+    if (take_imu) {
+      thr.push_imu(f.imu[i++], wall_now_ns());
+    } else {
+      thr.push_lidar(f.lidar[l++]);
+    }
+  }
+  thr.stop();
+  ASSERT_EQ(det_rec.scan_states.size(), thr_rec.scan_states.size());
+  for (std::size_t k = 0; k < det_rec.scan_states.size(); ++k) {
+    EXPECT_EQ(det_rec.scan_states[k].p_w_i, thr_rec.scan_states[k].p_w_i) << "scan " << k;
+  }
+  const RunReport r = thr.report();
+  EXPECT_EQ(r.imu_polled, 0u);
+  EXPECT_EQ(r.missed, 0u);
+  EXPECT_EQ(r.outputs, r.imu_after_first_anchor);
+  ASSERT_GT(r.imu_anchor.count, 40u);
+  // Not every one (a sample may arrive first), but most: 1.25 ms between samples here, and
+  // the mapping thread needs only a fraction of that after a scan completes.
+  EXPECT_GT(r.anchors_while_waiting, r.imu_anchor.count / 2);
+  EXPECT_LE(r.anchors_while_waiting, r.imu_anchor.count);
 }
 
 TEST(Runtime, ImuRateOutputsEverySampleAfterInitWithMonotonicStamps) {

@@ -1,0 +1,24 @@
+#include "runtime/cpu_pinning.hpp"
+
+namespace frlio::runtime {
+
+bool pin_thread(pthread_t thread, int cpu) {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(thread, sizeof(set), &set) == 0;
+}
+
+ScopedCpuPin::ScopedCpuPin(int cpu) {
+  if (cpu < 0) return;
+  if (pthread_getaffinity_np(pthread_self(), sizeof(previous_), &previous_) != 0) return;
+  active_ = pin_current_thread(cpu);
+}
+
+ScopedCpuPin::~ScopedCpuPin() {
+  if (!active_) return;
+  pthread_setaffinity_np(pthread_self(), sizeof(previous_), &previous_);
+}
+
+}  // namespace frlio::runtime

@@ -1,0 +1,32 @@
+// Pinning the calling thread to one CPU: the IMU thread and whatever feeds it (the bag player, the
+// live node's IMU reader) share a CPU, so a push wakes the blocked IMU thread where it runs.
+#pragma once
+
+#include <pthread.h>
+#include <sched.h>
+
+namespace frlio::runtime {
+
+/// Pins `thread` to `cpu`; false if refused (no such CPU, or outside the cpuset).
+[[nodiscard]] bool pin_thread(pthread_t thread, int cpu);
+/// The same for the calling thread.
+[[nodiscard]] inline bool pin_current_thread(int cpu) {
+  return pin_thread(pthread_self(), cpu);
+}
+
+/// Pins the calling thread to `cpu` while in scope (cpu < 0: does nothing), restoring the
+/// thread's previous CPU set after.
+class ScopedCpuPin {
+ public:
+  explicit ScopedCpuPin(int cpu);
+  ~ScopedCpuPin();
+  ScopedCpuPin(const ScopedCpuPin&) = delete;
+  ScopedCpuPin& operator=(const ScopedCpuPin&) = delete;
+  [[nodiscard]] bool active() const { return active_; }
+
+ private:
+  bool active_ = false;
+  cpu_set_t previous_{};
+};
+
+}  // namespace frlio::runtime
