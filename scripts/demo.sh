@@ -31,6 +31,8 @@ log "simulating ${duration} s arena figure-eight flights (seed 1)"
 "$frlio" sim --scene arena --trajectory figure8 --duration "$duration" --seed 1 --quiet \
   --vibration-acc "$paper_vibration" --out "$out/flight_paper_vibration" &
 wait_all
+# The simulated bags (~0.4 GB) are written back to disk now, not during the real-time replays.
+sync
 
 # The real-time replays run one after another, each alone on the machine: two at once on 2 cores
 # measure the contention, not the runtime. The IMU thread runs under SCHED_FIFO (a refusal is
