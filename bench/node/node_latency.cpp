@@ -7,7 +7,7 @@
 //     CLOCK_REALTIME), i.e. the player → subscriber transport;
 //   - node /odom write → a listener's receive (same process, Cyclone local delivery).
 //
-//   node_latency [--duration S] [--seed N]
+//   node_latency [--duration S] [--seed N] [--imu-spin-us W] [--imu-cpu N] [--no-imu-fifo]
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -104,12 +104,14 @@ int main(int argc, char** argv) {
       seed = std::strtoull(argv[++k], nullptr, 10);
     } else if (!std::strcmp(argv[k], "--imu-spin-us") && k + 1 < argc) {
       node_options.imu_thread.spin_window_ns = static_cast<int64_t>(std::atof(argv[++k]) * 1e3);
+    } else if (!std::strcmp(argv[k], "--imu-cpu") && k + 1 < argc) {
+      node_options.imu_thread.cpu = std::atoi(argv[++k]);  // the node's IMU reader follows it
     } else if (!std::strcmp(argv[k], "--no-imu-fifo")) {
       node_options.imu_thread.fifo = false;
     } else {
       std::fprintf(stderr,
                    "usage: node_latency [--duration S] [--seed N] [--imu-spin-us W] "
-                   "[--no-imu-fifo]\n");
+                   "[--imu-cpu N] [--no-imu-fifo]\n");
       return 2;
     }
   }

@@ -146,6 +146,10 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
                      const PlayerOptions& options) {
   const double rate = options.rate;
   if (!(rate > 0)) throw std::invalid_argument("play_bag: rate must be > 0");
+  // The reader thread starts first, so it inherits neither SCHED_FIFO nor the pinning below: it
+  // decodes for ms at a time, and at the player's priority on the player's CPU it would hold the
+  // player (and the IMU thread's CPU) off until it blocks.
+  ReadAhead reader(source, options.progress);
   const TimerSlack slack(1'000);
   const FifoScope fifo(options.fifo);
   const ScopedCpuPin pin(options.cpu);
@@ -157,7 +161,6 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
     stats.notes = "player SCHED_FIFO not permitted (" + fifo.error() + ")";
   if (options.cpu >= 0 && !pin.active())
     stats.notes += std::string(stats.notes.empty() ? "" : "; ") + "player CPU pinning refused";
-  ReadAhead reader(source, options.progress);
   pipeline::SourceMessage msg;
   bool first = true;
   int64_t bag_origin_ns = 0;
