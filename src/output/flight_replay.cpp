@@ -1,8 +1,6 @@
 // run_flight_replay: wiring of BagSource → runtime → RecordingSink.
 #include "output/flight_replay.hpp"
 
-#include <sched.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -17,17 +15,6 @@
 #include "runtime/flight_runtime.hpp"
 
 namespace frlio::output {
-
-int last_cpu() {
-  // The highest CPU this process may run on (a container's cpuset need not start at 0).
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof(set), &set) != 0) return 0;
-  for (int cpu = CPU_SETSIZE - 1; cpu > 0; --cpu) {
-    if (CPU_ISSET(cpu, &set)) return cpu;
-  }
-  return 0;
-}
 
 runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
   runtime::RuntimeParams p;

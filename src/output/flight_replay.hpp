@@ -7,14 +7,11 @@
 #include <string>
 
 #include "io/config/frlio_config.hpp"
+#include "runtime/cpu_pinning.hpp"
 #include "runtime/run_report.hpp"
 #include "runtime/runtime_params.hpp"
 
 namespace frlio::output {
-
-/// The highest-numbered CPU this process may use (0 on one CPU): where the real-time pair (the
-/// player and the IMU thread) runs by default.
-[[nodiscard]] int last_cpu();
 
 struct FlightReplayOptions {
   std::string bag_path;
@@ -28,7 +25,8 @@ struct FlightReplayOptions {
   /// thread on another (idle) CPU costs 50 µs median and up to ms on a VM; polling around each
   /// expected arrival instead (spin_window_ns > 0) costs ~10 % of a core and still misses late
   /// arrivals (docs/RESULTS.md, session 6).
-  runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = last_cpu(), .spin_window_ns = 0};
+  runtime::ImuThreadParams imu_thread{
+      .fifo = true, .cpu = runtime::last_allowed_cpu(), .spin_window_ns = 0};
   int64_t player_spin_tail_ns = 200'000;  ///< realtime: the player polls this long before a due
                                           ///< message instead of sleeping
   /// realtime: the player thread under SCHED_FIFO when permitted (it stands in for a sensor's

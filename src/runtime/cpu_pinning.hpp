@@ -7,6 +7,10 @@
 
 namespace frlio::runtime {
 
+/// The highest-numbered CPU this process may run on (0 on one CPU; a container's cpuset need not
+/// start at 0): where the real-time pair (the player or sensor reader, and the IMU thread) goes.
+[[nodiscard]] int last_allowed_cpu();
+
 /// Pins `thread` to `cpu`; false if refused (no such CPU, or outside the cpuset).
 [[nodiscard]] bool pin_thread(pthread_t thread, int cpu);
 /// The same for the calling thread.

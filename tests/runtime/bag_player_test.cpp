@@ -13,21 +13,12 @@
 
 #include "pipeline/bag_source.hpp"
 #include "runtime/bag_player.hpp"
+#include "runtime/cpu_pinning.hpp"
 #include "runtime/flight_runtime.hpp"
 #include "sim/flight_output.hpp"
 
 namespace frlio::runtime {
 namespace {
-
-int last_allowed_cpu() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof(set), &set) != 0) return 0;
-  for (int cpu = CPU_SETSIZE - 1; cpu > 0; --cpu) {
-    if (CPU_ISSET(cpu, &set)) return cpu;
-  }
-  return 0;
-}
 
 TEST(BagPlayer, ReadAheadThreadKeepsTheProcessSchedulingAndEveryMessageArrives) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /

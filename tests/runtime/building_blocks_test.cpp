@@ -102,6 +102,7 @@ TEST(CpuPinning, ScopedPinRunsOnTheCpuAndRestoresTheSetAfter) {
     if (CPU_ISSET(cpu, &before)) last = cpu;
   }
   ASSERT_GE(last, 0);
+  EXPECT_EQ(last_allowed_cpu(), last);
   {
     const ScopedCpuPin pin(last);
     ASSERT_TRUE(pin.active());
