@@ -62,13 +62,23 @@ pipeline::PipelineParams pipeline_params() {
 
 // Feeds the flight in receive order (merging the IMU and LiDAR streams by receive time). The
 // threaded runtime gets each IMU sample's arrival stamp; `arrivals` (optional) keeps them by t_ns.
+// `speedup` > 0 paces the feed at that many times the recorded timing; 0 feeds at once.
 template <typename Runtime>
 void feed(const sim::SimulatedFlight& f, Runtime& rt,
-          std::unordered_map<int64_t, int64_t>* arrivals = nullptr) {
+          std::unordered_map<int64_t, int64_t>* arrivals = nullptr, double speedup = 0.0) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int64_t t0_ns = f.imu_receive_ns.empty() || f.lidar_receive_ns.empty()
+                            ? 0
+                            : std::min(f.imu_receive_ns.front(), f.lidar_receive_ns.front());
   std::size_t i = 0, l = 0;
   while (i < f.imu.size() || l < f.lidar.size()) {
     const bool take_imu =
         l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
+    if (speedup > 0) {
+      const int64_t receive_ns = take_imu ? f.imu_receive_ns[i] : f.lidar_receive_ns[l];
+      std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(static_cast<int64_t>(
+                                                     (receive_ns - t0_ns) / speedup)));
+    }
     if (take_imu) {
       if constexpr (std::is_same_v<Runtime, FlightRuntime>) {
         const int64_t arrival_ns = wall_now_ns();
@@ -83,15 +93,18 @@ void feed(const sim::SimulatedFlight& f, Runtime& rt,
   }
 }
 
+// The deterministic runtime over the whole flight, into `rec`.
+void run_deterministic(const sim::SimulatedFlight& f, const RuntimeParams& params, Recorder& rec) {
+  DeterministicRuntime det(pipeline_params(), params, rec);
+  feed(f, det);
+  det.finish();
+}
+
 TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   const sim::SimulatedFlight& f = flight_fixture();
   RuntimeParams params;
   Recorder det_rec, thr_rec;
-  {
-    DeterministicRuntime det(pipeline_params(), params, det_rec);
-    feed(f, det);
-    det.finish();
-  }
+  run_deterministic(f, params, det_rec);
   FlightRuntime thr(pipeline_params(), params, thr_rec);
   thr.start();
   std::unordered_map<int64_t, int64_t> arrivals;
@@ -132,27 +145,10 @@ TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {
   RuntimeParams params;
   params.imu_thread.spin_window_ns = 0;
   Recorder det_rec, thr_rec;
-  {
-    DeterministicRuntime det(pipeline_params(), params, det_rec);
-    feed(f, det);
-    det.finish();
-  }
+  run_deterministic(f, params, det_rec);
   FlightRuntime thr(pipeline_params(), params, thr_rec);
   thr.start();
-  const auto wall_start = std::chrono::steady_clock::now();
-  const int64_t t0_ns = std::min(f.imu_receive_ns.front(), f.lidar_receive_ns.front());
-  std::size_t i = 0, l = 0;
-  while (i < f.imu.size() || l < f.lidar.size()) {
-    const bool take_imu =
-        l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
-    const int64_t receive_ns = take_imu ? f.imu_receive_ns[i] : f.lidar_receive_ns[l];
-    std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds((receive_ns - t0_ns) / 4));
-    if (take_imu) {
-      thr.push_imu(f.imu[i++], wall_now_ns());
-    } else {
-      thr.push_lidar(f.lidar[l++]);
-    }
-  }
+  feed(f, thr, nullptr, 4.0);
   thr.stop();
   ASSERT_EQ(det_rec.scan_states.size(), thr_rec.scan_states.size());
   for (std::size_t k = 0; k < det_rec.scan_states.size(); ++k) {
