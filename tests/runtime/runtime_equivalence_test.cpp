@@ -139,8 +139,9 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
 }
 
 TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {
-  // Paced at 4x real time, the IMU thread (blocking between samples) is asleep when most anchors
-  // are published: it is woken for them, so they are applied off every sample's latency path.
+  // Paced at the recorded timing, the IMU thread (blocking between samples) is asleep when most
+  // anchors are published: it is woken for them, so they are applied off every sample's latency
+  // path. (Real time, not faster: under ThreadSanitizer a scan takes tens of ms.)
   const sim::SimulatedFlight& f = flight_fixture();
   RuntimeParams params;
   params.imu_thread.spin_window_ns = 0;
@@ -148,7 +149,7 @@ TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {
   run_deterministic(f, params, det_rec);
   FlightRuntime thr(pipeline_params(), params, thr_rec);
   thr.start();
-  feed(f, thr, nullptr, 4.0);
+  feed(f, thr, nullptr, 1.0);
   thr.stop();
   ASSERT_EQ(det_rec.scan_states.size(), thr_rec.scan_states.size());
   for (std::size_t k = 0; k < det_rec.scan_states.size(); ++k) {
@@ -159,8 +160,8 @@ TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {
   EXPECT_EQ(r.missed, 0u);
   EXPECT_EQ(r.outputs, r.imu_after_first_anchor);
   ASSERT_GT(r.imu_anchor.count, 40u);
-  // Not every one (a sample may arrive first), but most: 1.25 ms between samples here, and
-  // the mapping thread needs only a fraction of that after a scan completes.
+  // Not every one (a sample may arrive first), but most: 5 ms between samples, and the mapping
+  // thread publishes within a fraction of that after the sample that completes a scan.
   EXPECT_GT(r.anchors_while_waiting, r.imu_anchor.count / 2);
   EXPECT_LE(r.anchors_while_waiting, r.imu_anchor.count);
 }
