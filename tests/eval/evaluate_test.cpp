@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -117,8 +120,9 @@ TEST(Evaluate, WritesJsonMarkdownAndPlotScripts) {
   DropoutOptions dropout;
   dropout.window = {ns(10.0), ns(11.5)};
   config.dropouts.push_back(dropout);
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / "frlio_eval_outputs_test").string();
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("frlio_eval_outputs_test_" + std::to_string(::getpid())))
+                              .string();
   std::filesystem::remove_all(dir);
   OutputOptions out;
   out.dir = dir;

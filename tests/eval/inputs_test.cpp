@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +15,9 @@ namespace {
 class InputsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "frlio_eval_inputs_test";
+    // One directory per process: ctest runs these tests in parallel, each in its own process.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("frlio_eval_inputs_test_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
