@@ -1,6 +1,9 @@
 // LiveNode: DDS readers → FlightRuntime → DdsOutputSink, and the diagnostics thread.
 #include "node/live_node.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -153,6 +156,14 @@ void LiveNode::start() {
     reader_setup_ = runtime::pin_thread(imu_thread_.native_handle(), options_.imu_thread.cpu)
                         ? "; IMU reader on CPU " + std::to_string(options_.imu_thread.cpu)
                         : "; IMU reader: CPU pinning refused";
+    if (options_.imu_thread.fifo) {
+      // Below the IMU thread (which it wakes), above everything that is not real-time.
+      sched_param sp{};
+      sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 5;
+      reader_setup_ += pthread_setschedparam(imu_thread_.native_handle(), SCHED_FIFO, &sp) == 0
+                           ? " (SCHED_FIFO)"
+                           : " (SCHED_FIFO refused)";
+    }
   }
   lidar_thread_ = std::thread([this] { lidar_loop(); });
   diagnostics_thread_ = std::thread([this] { diagnostics_loop(); });

@@ -48,8 +48,9 @@ struct LiveNodeOptions {
   double diagnostics_period_s = 1.0;
   /// SCHED_FIFO for the runtime's IMU thread when permitted (a refusal: normal scheduling, said
   /// by imu_thread_setup() and the run report); blocking between samples (DDS arrivals jitter).
-  /// With a CPU (cpu >= 0) the node's IMU reader is pinned there too, so its push wakes the IMU
-  /// thread on the same CPU (no cross-CPU wake-up on the latency path).
+  /// With a CPU (cpu >= 0) the node's IMU reader is pinned there too (under SCHED_FIFO below the
+  /// IMU thread, with `fifo`), so its push wakes the IMU thread on the same CPU (no cross-CPU
+  /// wake-up on the latency path).
   runtime::ImuThreadParams imu_thread{.fifo = true, .cpu = -1, .spin_window_ns = 0};
   /// Also receives every runtime output after the DDS write (tests, recording). Not owned.
   runtime::OutputSink* observer = nullptr;

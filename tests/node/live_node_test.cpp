@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include "node_test_support.hpp"
 #include "output/flight_replay.hpp"
 #include "pipeline/config_bridge.hpp"
+#include "runtime/cpu_pinning.hpp"
 #include "runtime/deterministic_runtime.hpp"
 
 namespace frlio::node {
@@ -180,8 +182,15 @@ TEST(LiveNode, MalformedSamplesAreRejectedAndCountedNeverUsed) {
   LiveNodeOptions options;
   options.lidar_message = LidarMessage::kCustomMsg;
   options.limits.max_points_per_message = 100;
+  // The real-time pair on one CPU: the IMU reader follows the IMU thread there.
+  const int cpu = runtime::last_allowed_cpu();
+  options.imu_thread.cpu = cpu;
   LiveNode node(node_participant, default_config(), options);
   node.start();
+  const std::string setup = node.imu_thread_setup();
+  EXPECT_NE(setup.find("pinned to CPU " + std::to_string(cpu)), std::string::npos) << setup;
+  EXPECT_NE(setup.find("IMU reader on CPU " + std::to_string(cpu)), std::string::npos) << setup;
+  EXPECT_NE(setup.find("(SCHED_FIFO"), std::string::npos) << setup;  // taken, or said refused
 
   dds::Participant driver(opts);
   dds::Publisher lidar(driver, "/livox/lidar", "livox_ros_driver2/msg/CustomMsg");
