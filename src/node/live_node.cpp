@@ -15,6 +15,7 @@
 #include "pipeline/bag_source.hpp"
 #include "pipeline/config_bridge.hpp"
 #include "runtime/cpu_pinning.hpp"
+#include "runtime/runtime_params.hpp"
 
 namespace frlio::node {
 
@@ -159,7 +160,7 @@ void LiveNode::start() {
     if (options_.imu_thread.fifo) {
       // Below the IMU thread (which it wakes), above everything that is not real-time.
       sched_param sp{};
-      sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 5;
+      sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + runtime::kImuSourceFifoAboveMin;
       reader_setup_ += pthread_setschedparam(imu_thread_.native_handle(), SCHED_FIFO, &sp) == 0
                            ? " (SCHED_FIFO)"
                            : " (SCHED_FIFO refused)";

@@ -53,8 +53,8 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   if (options.realtime) {
     runtime::FlightRuntime rt(pipeline_params, params, sink);
     rt.start();
+    const int player_cpu = options.player_cpu.value_or(options.imu_thread.cpu);
     if (options.log) {
-      const int player_cpu = options.player_cpu.value_or(options.imu_thread.cpu);
       options.log("IMU thread: " + rt.imu_thread_setup() + "; player: " +
                   (options.player_fifo ? "SCHED_FIFO requested (below the IMU thread)"
                                        : "normal scheduling") +
@@ -64,7 +64,7 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
     player_options.rate = options.rate;
     player_options.spin_tail_ns = options.player_spin_tail_ns;
     player_options.fifo = options.player_fifo;
-    player_options.cpu = options.player_cpu.value_or(options.imu_thread.cpu);
+    player_options.cpu = player_cpu;
     player_options.progress = options.progress;
     const runtime::PlayerStats player = runtime::play_bag(source, rt, player_options);
     rt.stop();

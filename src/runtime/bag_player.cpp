@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "runtime/cpu_pinning.hpp"
+#include "runtime/runtime_params.hpp"
 
 namespace frlio::runtime {
 
@@ -39,7 +40,7 @@ class FifoScope {
     if (!wanted) return;
     pthread_getschedparam(pthread_self(), &old_policy_, &old_param_);
     sched_param sp{};
-    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 5;  // below the IMU thread's + 10
+    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + kImuSourceFifoAboveMin;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     active_ = rc == 0;
     if (!active_) error_ = std::strerror(rc);

@@ -112,7 +112,7 @@ void FlightRuntime::configure_imu_thread() {
   }
   if (params_.imu_thread.fifo) {
     sched_param sp{};
-    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + 10;
+    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + kImuThreadFifoAboveMin;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     fifo_ = rc == 0;
     fifo_priority_ = sp.sched_priority;

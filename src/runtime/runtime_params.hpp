@@ -14,6 +14,11 @@ enum class OutputMode {
   kScanRate,  ///< FAST-LIO baseline: one output per scan at scan end, zero twist
 };
 
+/// SCHED_FIFO priorities, above the policy's minimum: the IMU thread above the thread that feeds
+/// it (the bag player, the live node's IMU reader), so a push never has to wait for the feeder.
+inline constexpr int kImuThreadFifoAboveMin = 10;
+inline constexpr int kImuSourceFifoAboveMin = 5;
+
 /// How the threaded runtime runs its IMU thread (one struct, so every entry point — replay, the
 /// live node, the CLI — sets the same three things the same way).
 struct ImuThreadParams {
