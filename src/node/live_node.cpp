@@ -1,9 +1,6 @@
 // LiveNode: DDS readers → FlightRuntime → DdsOutputSink, and the diagnostics thread.
 #include "node/live_node.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -14,7 +11,7 @@
 #include "output/flight_replay.hpp"
 #include "pipeline/bag_source.hpp"
 #include "pipeline/config_bridge.hpp"
-#include "runtime/cpu_pinning.hpp"
+#include "runtime/realtime_threads.hpp"
 #include "runtime/runtime_params.hpp"
 
 namespace frlio::node {
@@ -159,9 +156,8 @@ void LiveNode::start() {
                         : "; IMU reader: CPU pinning refused";
     if (options_.imu_thread.fifo) {
       // Below the IMU thread (which it wakes), above everything that is not real-time.
-      sched_param sp{};
-      sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + runtime::kImuSourceFifoAboveMin;
-      reader_setup_ += pthread_setschedparam(imu_thread_.native_handle(), SCHED_FIFO, &sp) == 0
+      const int priority = runtime::fifo_priority(runtime::kImuSourceFifoAboveMin);
+      reader_setup_ += runtime::set_fifo(imu_thread_.native_handle(), priority) == 0
                            ? " (SCHED_FIFO)"
                            : " (SCHED_FIFO refused)";
     }

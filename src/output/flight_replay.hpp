@@ -7,7 +7,7 @@
 #include <string>
 
 #include "io/config/frlio_config.hpp"
-#include "runtime/cpu_pinning.hpp"
+#include "runtime/realtime_threads.hpp"
 #include "runtime/run_report.hpp"
 #include "runtime/runtime_params.hpp"
 

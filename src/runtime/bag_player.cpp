@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "runtime/cpu_pinning.hpp"
+#include "runtime/realtime_threads.hpp"
 #include "runtime/runtime_params.hpp"
 
 namespace frlio::runtime {
@@ -39,9 +39,7 @@ class FifoScope {
   explicit FifoScope(bool wanted) {
     if (!wanted) return;
     pthread_getschedparam(pthread_self(), &old_policy_, &old_param_);
-    sched_param sp{};
-    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + kImuSourceFifoAboveMin;
-    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    const int rc = set_fifo(pthread_self(), fifo_priority(kImuSourceFifoAboveMin));
     active_ = rc == 0;
     if (!active_) error_ = std::strerror(rc);
   }

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <future>
 
-#include "runtime/cpu_pinning.hpp"
+#include "runtime/realtime_threads.hpp"
 
 namespace frlio::runtime {
 
@@ -111,11 +111,9 @@ void FlightRuntime::configure_imu_thread() {
     if (!pinned_) notes_ += "CPU pinning refused; ";
   }
   if (params_.imu_thread.fifo) {
-    sched_param sp{};
-    sp.sched_priority = sched_get_priority_min(SCHED_FIFO) + kImuThreadFifoAboveMin;
-    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    fifo_priority_ = fifo_priority(kImuThreadFifoAboveMin);
+    const int rc = set_fifo(pthread_self(), fifo_priority_);
     fifo_ = rc == 0;
-    fifo_priority_ = sp.sched_priority;
     if (!fifo_) notes_ += std::string("SCHED_FIFO not permitted (") + std::strerror(rc) + "); ";
   }
 }

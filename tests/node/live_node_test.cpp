@@ -17,8 +17,8 @@
 #include "node_test_support.hpp"
 #include "output/flight_replay.hpp"
 #include "pipeline/config_bridge.hpp"
-#include "runtime/cpu_pinning.hpp"
 #include "runtime/deterministic_runtime.hpp"
+#include "runtime/realtime_threads.hpp"
 
 namespace frlio::node {
 namespace {

@@ -13,8 +13,8 @@
 
 #include "pipeline/bag_source.hpp"
 #include "runtime/bag_player.hpp"
-#include "runtime/cpu_pinning.hpp"
 #include "runtime/flight_runtime.hpp"
+#include "runtime/realtime_threads.hpp"
 #include "sim/flight_output.hpp"
 
 namespace frlio::runtime {

@@ -15,10 +15,10 @@
 #include "runtime/anchor_exchange.hpp"
 #include "runtime/bounded_queue.hpp"
 #include "runtime/chunked_vector.hpp"
-#include "runtime/cpu_pinning.hpp"
 #include "runtime/flight_runtime.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/path_builder.hpp"
+#include "runtime/realtime_threads.hpp"
 #include "runtime/run_report.hpp"
 
 namespace frlio::runtime {

@@ -1,5 +1,6 @@
-// Pinning the calling thread to one CPU: the IMU thread and whatever feeds it (the bag player, the
-// live node's IMU reader) share a CPU, so a push wakes the blocked IMU thread where it runs.
+// Placing the real-time threads: CPU pinning and SCHED_FIFO. The IMU thread and whatever feeds it
+// (the bag player, the live node's IMU reader) share a CPU, so a push wakes the blocked IMU thread
+// where it runs; the feeder's FIFO priority is below the IMU thread's.
 #pragma once
 
 #include <pthread.h>
@@ -17,6 +18,13 @@ namespace frlio::runtime {
 [[nodiscard]] inline bool pin_current_thread(int cpu) {
   return pin_thread(pthread_self(), cpu);
 }
+
+/// The SCHED_FIFO priority `above_min` over the policy's minimum.
+[[nodiscard]] int fifo_priority(int above_min);
+
+/// Runs `thread` under SCHED_FIFO at `priority`: 0, or the error number (EPERM without root or
+/// CAP_SYS_NICE).
+[[nodiscard]] int set_fifo(pthread_t thread, int priority);
 
 /// Pins the calling thread to `cpu` while in scope (cpu < 0: does nothing), restoring the
 /// thread's previous CPU set after.

@@ -1,4 +1,4 @@
-#include "runtime/cpu_pinning.hpp"
+#include "runtime/realtime_threads.hpp"
 
 namespace frlio::runtime {
 
@@ -18,6 +18,16 @@ bool pin_thread(pthread_t thread, int cpu) {
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
   return pthread_setaffinity_np(thread, sizeof(set), &set) == 0;
+}
+
+int fifo_priority(int above_min) {
+  return sched_get_priority_min(SCHED_FIFO) + above_min;
+}
+
+int set_fifo(pthread_t thread, int priority) {
+  sched_param sp{};
+  sp.sched_priority = priority;
+  return pthread_setschedparam(thread, SCHED_FIFO, &sp);
 }
 
 ScopedCpuPin::ScopedCpuPin(int cpu) {
