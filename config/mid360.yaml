@@ -56,6 +56,9 @@ mapping:
   # Measured: corridor axis max 1.7, closed arena min 2.2 (the arena's z is weak: Mid-360 FoV).
   degeneracy_min_facing_information: 2.0
   degeneracy_min_eig_position: 0.0 # off: the raw eigenvalue also counts the normals' fit noise
+  # The status changes only after this many scans in a row agree: a lone weak scan is the
+  # non-repetitive pattern sampling few facing points (2 of 188 arena hover scans), not a corridor.
+  degeneracy_confirm_scans: 2
 
 init:
   duration_s: 1.0                  # stand still this long after power-up

@@ -157,7 +157,8 @@ head = [
     "Σ n nᵀ over effective points), 'weak-axis facing info' the Σ (n·axis)² of the points whose "
     "plane faces that eigenvector within 60° (docs/estimator.md): minimum and median over the "
     "updated scans; a scan is 'degraded' when the facing information is below "
-    "`degeneracy_min_facing_information`.", "",
+    "`degeneracy_min_facing_information` on `degeneracy_confirm_scans` scans in a row (and stays "
+    "so until as many are above).", "",
     f"Rows meeting both targets: {met} of {len(rows)}.", ""]
 text = "\n".join(head + lines) + "\n"
 open(os.path.join(out, "table.md"), "w").write(text)

@@ -9,6 +9,7 @@
 
 #include <time.h>
 
+#include "core/degeneracy_flag.hpp"
 #include "core/imu_init.hpp"
 #include "core/point_budget.hpp"
 #include "core/scan_registration.hpp"
@@ -105,7 +106,8 @@ struct Estimator::Impl {
       : params(checked(p)),
         tree(tree_params(p)),
         local_map(local_map_params(p)),
-        surfaces(p.surface_memory_cell_m) {
+        surfaces(p.surface_memory_cell_m),
+        degeneracy(p.degeneracy_confirm_scans) {
     insertion.voxel_m = static_cast<float>(p.filter_size_map_m);
     insertion.num_match_points = p.num_neighbors;
     insertion.skip_represented_surface = p.skip_represented_surface;
@@ -138,6 +140,7 @@ struct Estimator::Impl {
   SurfaceMemory surfaces;
   PointBudget budget;
   Eigen::Vector3d weak_axis = Eigen::Vector3d::Zero();  // of the last registration
+  DegeneracyFlag degeneracy;
   RegistrationWorkspace registration;
   VoxelFilter voxel;
   map::MapInsertionPlan plan;
@@ -315,10 +318,10 @@ void Estimator::Impl::update(ScanResult& out) {
     out.status = ScanStatus::kNoEffectivePoints;
     return;
   }
-  const bool degenerate = r.weak_axis_information < params.degeneracy_min_facing_information ||
+  const bool weak = r.weak_axis_information < params.degeneracy_min_facing_information ||
                           r.min_eig_position < params.degeneracy_min_eig_position ||
                           r.min_eig_rotation < params.degeneracy_min_eig_rotation;
-  out.status = degenerate ? ScanStatus::kDegraded : ScanStatus::kOk;
+  out.status = degeneracy.update(weak) ? ScanStatus::kDegraded : ScanStatus::kOk;
 }
 
 void Estimator::Impl::insert_into_map(int64_t t_ns) {

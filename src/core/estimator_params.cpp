@@ -82,6 +82,9 @@ std::string EstimatorParams::validate() const {
       !finite_non_negative(degeneracy_min_eig_rotation)) {
     return "mapping.degeneracy_min_eig: must be >= 0";
   }
+  if (degeneracy_confirm_scans < 1 || degeneracy_confirm_scans > 100) {
+    return "mapping.degeneracy_confirm_scans: must be in [1, 100]";
+  }
   if (max_imu_buffer < 16) return "mapping.max_imu_buffer: must be >= 16";
   return {};
 }

@@ -115,6 +115,9 @@ struct EstimatorParams {
   double degeneracy_min_eig_position = 0.0;
   /// Degenerate if min eigenvalue of HᵀH rotation block (m²) is below.
   double degeneracy_min_eig_rotation = 10.0;
+  /// Scans in a row the test must agree before the degraded status sets or clears
+  /// (core/degeneracy_flag.hpp); 1: each scan's own test.
+  int degeneracy_confirm_scans = 1;
   std::size_t max_imu_buffer = 4000;  ///< IMU samples buffered without scans (then oldest dropped)
 
   /// Empty when valid, else "key: reason" naming the first bad key (FAST-LIO key names).

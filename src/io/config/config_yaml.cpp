@@ -270,6 +270,7 @@ void read_mapping(SectionReader r, FrlioConfig& c) {
   r.get("degeneracy_min_facing_information", e.degeneracy_min_facing_information);
   r.get("degeneracy_min_eig_position", e.degeneracy_min_eig_position);
   r.get("degeneracy_min_eig_rotation", e.degeneracy_min_eig_rotation);
+  r.get("degeneracy_confirm_scans", e.degeneracy_confirm_scans);
   int buffer = static_cast<int>(e.max_imu_buffer);
   r.get("max_imu_buffer", buffer);
   e.max_imu_buffer = buffer > 0 ? static_cast<size_t>(buffer) : 0;
@@ -564,6 +565,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("degeneracy_min_facing_information", number(e.degeneracy_min_facing_information));
   w.kv("degeneracy_min_eig_position", number(e.degeneracy_min_eig_position));
   w.kv("degeneracy_min_eig_rotation", number(e.degeneracy_min_eig_rotation));
+  w.kv("degeneracy_confirm_scans", std::to_string(e.degeneracy_confirm_scans));
   w.kv("max_imu_buffer", std::to_string(e.max_imu_buffer));
 
   const core::InitParams& i = e.init;

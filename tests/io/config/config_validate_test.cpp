@@ -59,6 +59,8 @@ TEST(ConfigValidate, EveryRuleNamesItsKey) {
       {"mapping.max_iteration", [](FrlioConfig& c) { c.estimator.max_iteration = -1; }},
       {"mapping.filter_size_surf", [](FrlioConfig& c) { c.estimator.filter_size_surf_m = 0; }},
       {"mapping.det_range", [](FrlioConfig& c) { c.estimator.det_range_m = -5; }},
+      {"mapping.degeneracy_confirm_scans",
+       [](FrlioConfig& c) { c.estimator.degeneracy_confirm_scans = 0; }},
       {"init.duration_s", [](FrlioConfig& c) { c.estimator.init.duration_s = 0; }},
       {"accumulator.window_ms", [](FrlioConfig& c) { c.accumulator.window_ns = 0; }},
       {"accumulator.whole_scan_min_span_ms",
