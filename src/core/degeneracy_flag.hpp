@@ -10,7 +10,8 @@ namespace frlio::core {
 /// and clears after as many strong ones; confirm_scans = 1 reports each scan's own test.
 class DegeneracyFlag {
  public:
-  explicit DegeneracyFlag(int confirm_scans = 1) : confirm_(confirm_scans < 1 ? 1 : confirm_scans) {}
+  explicit DegeneracyFlag(int confirm_scans = 1)
+      : confirm_(confirm_scans < 1 ? 1 : confirm_scans) {}
 
   /// Feeds one updated scan's test result; returns the flag to report for it.
   bool update(bool weak) {

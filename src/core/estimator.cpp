@@ -319,8 +319,8 @@ void Estimator::Impl::update(ScanResult& out) {
     return;
   }
   const bool weak = r.weak_axis_information < params.degeneracy_min_facing_information ||
-                          r.min_eig_position < params.degeneracy_min_eig_position ||
-                          r.min_eig_rotation < params.degeneracy_min_eig_rotation;
+                    r.min_eig_position < params.degeneracy_min_eig_position ||
+                    r.min_eig_rotation < params.degeneracy_min_eig_rotation;
   out.status = degeneracy.update(weak) ? ScanStatus::kDegraded : ScanStatus::kOk;
 }
 

@@ -66,8 +66,16 @@ VehicleOdometry to_vehicle_odometry(const flight::FlightOutput& output, uint64_t
   for (int i = 0; i < 4; ++i) m.q[i] = static_cast<float>(q_ned[i]);
   m.velocity = body_to_frd(output.v_i);
   m.angular_velocity = body_to_frd(output.omega_i);
-  m.quality = output.health == flight::Health::kCorrected ? options.quality_corrected
-                                                          : options.quality_imu_only;
+  switch (output.health) {
+    case flight::Health::kCorrected:
+      m.quality = options.quality_corrected;
+      break;
+    case flight::Health::kDegraded:
+      m.quality = options.quality_degraded;
+      break;
+    default:
+      m.quality = options.quality_imu_only;
+  }
   return m;
 }
 

@@ -18,8 +18,10 @@ struct Px4OdometryOptions {
   /// FRD (world-fixed, arbitrary heading) unless the map's x axis is known to point east
   /// (ENU world aligned with north): then NED.
   bool world_is_north_aligned = false;
-  /// quality sent while health is kCorrected / kImuOnly (kInvalid sends 0 and NaN values).
+  /// quality sent while health is kCorrected / kDegraded / kImuOnly (kInvalid sends 0 and NaN
+  /// values). EKF2_EV_QMIN drops the source below its value.
   int8_t quality_corrected = 100;
+  int8_t quality_degraded = 50;
   int8_t quality_imu_only = 50;
 };
 

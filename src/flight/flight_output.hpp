@@ -9,11 +9,15 @@
 
 namespace frlio::flight {
 
-/// Trust in an output.
+/// Trust in an output. The numbers are the codes in CSV files and recordings.
 enum class Health {
-  kCorrected,  ///< the anchor is a recent IESKF correction
-  kImuOnly,    ///< no correction for corrected_max_age_s: dead reckoning since imu_only_since_ns
-  kInvalid,    ///< IMU-only beyond the horizon, or no usable state: do not fly on it
+  kCorrected = 0,  ///< the anchor is a recent IESKF correction
+  /// The anchor is a recent correction, but its registration was degenerate (the estimator's
+  /// kDegraded: the surfaces leave one direction nearly unconstrained, e.g. along a corridor).
+  /// The pose covariance carries how much; position along that direction may drift.
+  kDegraded = 3,
+  kImuOnly = 1,  ///< no correction for corrected_max_age_s: dead reckoning since imu_only_since_ns
+  kInvalid = 2,  ///< IMU-only beyond the horizon, or no usable state: do not fly on it
 };
 [[nodiscard]] std::string_view to_string(Health health);
 

@@ -14,6 +14,8 @@ std::string_view to_string(Health health) {
   switch (health) {
     case Health::kCorrected:
       return "corrected";
+    case Health::kDegraded:
+      return "degraded";
     case Health::kImuOnly:
       return "imu_only";
     case Health::kInvalid:
@@ -53,7 +55,8 @@ void ForwardPropagator::reset() {
 
 AnchorDecision ForwardPropagator::set_anchor(const core::NavState& corrected,
                                              const core::StateMatrix& covariance,
-                                             const core::AccelNormaliser& normaliser) {
+                                             const core::AccelNormaliser& normaliser,
+                                             bool degraded) {
   AnchorDecision decision;
   if (!finite_state(corrected) || !covariance.allFinite()) return decision;
   normaliser_ = normaliser;
@@ -74,6 +77,7 @@ AnchorDecision ForwardPropagator::set_anchor(const core::NavState& corrected,
   const core::NavState before = current_;
   anchor_ = corrected;
   anchor_P_ = covariance;
+  anchor_degraded_ = degraded;
   has_anchor_ = true;
   last_correction_ns_ = corrected.t_ns;
   decision.pose_taken = true;
@@ -242,7 +246,7 @@ FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const
   out.correction_age_s = (sample.t_ns - last_correction_ns_) * kNsToS;
   out.reset_counter = reset_counter_;
   if (out.correction_age_s <= params_.corrected_max_age_s) {
-    out.health = Health::kCorrected;
+    out.health = anchor_degraded_ ? Health::kDegraded : Health::kCorrected;
   } else {
     out.imu_only_since_ns =
         last_correction_ns_ + static_cast<int64_t>(params_.corrected_max_age_s * 1e9);

@@ -42,8 +42,10 @@ class ForwardPropagator {
   /// Offers a new IESKF-corrected state with its covariance and the estimator's accelerometer
   /// normalisation. Guard: a state not newer than the current anchor never overwrites pose,
   /// velocity or time; biases and gravity are always refreshed.
+  /// `degraded`: the correction's registration was degenerate (core::ScanStatus::kDegraded); the
+  /// outputs anchored on it are then Health::kDegraded instead of kCorrected.
   AnchorDecision set_anchor(const core::NavState& corrected, const core::StateMatrix& covariance,
-                            const core::AccelNormaliser& normaliser);
+                            const core::AccelNormaliser& normaliser, bool degraded = false);
 
   /// One IMU sample (raw units). Returns the output at the sample's time, or nothing before the
   /// first anchor / for a sample that is not after the previous one / for a non-finite sample.
@@ -67,6 +69,7 @@ class ForwardPropagator {
   core::ImuNoiseParams noise_;
   core::AccelNormaliser normaliser_;
   bool has_anchor_ = false;
+  bool anchor_degraded_ = false;  ///< the anchor's registration was degenerate
   bool pending_reset_ = false;
   core::NavState anchor_;
   core::StateMatrix anchor_P_ = core::StateMatrix::Zero();

@@ -58,6 +58,9 @@ io::msg::DiagnosticArray to_diagnostics(const NodeStatus& st, int64_t stamp_ns,
   } else if (o.health == flight::Health::kCorrected) {
     odo.level = DiagnosticStatus::kOk;
     odo.message = "corrected";
+  } else if (o.health == flight::Health::kDegraded) {
+    odo.level = DiagnosticStatus::kWarn;
+    odo.message = "degraded: the LiDAR leaves one direction nearly unconstrained (see covariance)";
   } else if (o.health == flight::Health::kImuOnly) {
     odo.level = DiagnosticStatus::kWarn;
     odo.message = "imu_only: no LiDAR correction for " + fixed(o.correction_age_s, 2) + " s";

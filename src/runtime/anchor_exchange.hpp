@@ -18,6 +18,7 @@ struct AnchorMessage {
   core::StateMatrix covariance = core::StateMatrix::Zero();
   core::AccelNormaliser normaliser;
   int64_t ready_wall_ns = 0;  ///< when the mapping thread published it (latency accounting)
+  bool degraded = false;      ///< the scan's registration was degenerate (ScanStatus::kDegraded)
 };
 
 class AnchorExchange {

@@ -186,7 +186,7 @@ bool FlightRuntime::apply_new_anchor() {
   const int64_t start_ns = wall_now_ns();
   std::optional<AnchorMessage> anchor = anchors_.take_if_newer(anchor_version_);
   if (!anchor) return false;
-  propagator_.set_anchor(anchor->state, anchor->covariance, anchor->normaliser);
+  propagator_.set_anchor(anchor->state, anchor->covariance, anchor->normaliser, anchor->degraded);
   const int64_t applied_ns = wall_now_ns();
   anchor_handover_.record_ns(applied_ns - anchor->ready_wall_ns);
   imu_anchor_.record_ns(applied_ns - start_ns);
@@ -260,8 +260,13 @@ void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
       static_cast<int64_t>((scan.preprocess_ms * 1e3 + scan.result.timings.total_us) * 1e3));
   if (scan_has_state(scan)) {
     if (params_.mode == OutputMode::kImuRate) {
+      if (!scan_is_correction(scan)) {
+        sink_.on_scan(scan);  // a prediction only: the IMU thread goes on dead-reckoning
+        return;
+      }
       anchors_.publish(AnchorMessage{scan.result.state, scan.result.covariance,
-                                     pipeline_->estimator().accel_normaliser(), wall_now_ns()});
+                                     pipeline_->estimator().accel_normaliser(), wall_now_ns(),
+                                     scan.result.status == core::ScanStatus::kDegraded});
       // A polling IMU thread picks the anchor up before it polls; a blocked one is woken for it.
       if (params_.imu_thread.spin_window_ns <= 0) imu_queue_.wake();
     } else {

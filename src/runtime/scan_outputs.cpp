@@ -12,6 +12,12 @@ bool scan_has_state(const pipeline::ScanOutput& scan) {
          scan.result.status != core::ScanStatus::kInitialised;
 }
 
+bool scan_is_correction(const pipeline::ScanOutput& scan) {
+  const core::ScanStatus s = scan.result.status;
+  return s == core::ScanStatus::kMapInitialised || s == core::ScanStatus::kOk ||
+         s == core::ScanStatus::kDegraded;
+}
+
 flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
   const core::NavState& x = scan.result.state;
   flight::FlightOutput out;
@@ -26,7 +32,13 @@ flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
       R * P.block<3, 3>(core::kIdxR, core::kIdxR) * R.transpose();
   out.pose_covariance.block<3, 3>(0, 3) = P.block<3, 3>(core::kIdxP, core::kIdxR) * R.transpose();
   out.pose_covariance.block<3, 3>(3, 0) = out.pose_covariance.block<3, 3>(0, 3).transpose();
-  out.health = flight::Health::kCorrected;
+  if (scan.result.status == core::ScanStatus::kDegraded) {
+    out.health = flight::Health::kDegraded;
+  } else if (!scan_is_correction(scan)) {
+    out.health = flight::Health::kImuOnly;
+  } else {
+    out.health = flight::Health::kCorrected;
+  }
   return out;
 }
 

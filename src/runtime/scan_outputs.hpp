@@ -10,10 +10,18 @@
 
 namespace frlio::runtime {
 
-/// The scan's corrected state, if the estimator produced one.
+/// The scan carries a state (corrected, or the estimator's IMU prediction when nothing
+/// registered).
 [[nodiscard]] bool scan_has_state(const pipeline::ScanOutput& scan);
 
+/// The scan's state is a correction the flight layer may anchor on: the map's first scan (the
+/// world is defined there) or an IESKF update. A scan where no point registered (or none arrived)
+/// carries only the estimator's IMU prediction, which the flight layer already has: anchoring on
+/// it would reset the correction age and report `corrected` while it dead-reckons.
+[[nodiscard]] bool scan_is_correction(const pipeline::ScanOutput& scan);
+
 /// FAST-LIO behaviour: pose at scan end, covariance of THIS scan's posterior, twist left zero.
+/// Health: degraded / imu_only (a prediction, see scan_is_correction) / corrected.
 [[nodiscard]] flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan);
 
 }  // namespace frlio::runtime

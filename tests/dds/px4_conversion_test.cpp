@@ -96,6 +96,12 @@ TEST(Px4Conversion, QualityFollowsHealthAndInvalidIsNaN) {
   flight::FlightOutput o = corrected_output();
   o.health = flight::Health::kImuOnly;
   EXPECT_EQ(to_vehicle_odometry(o, 0).quality, 50);
+  o.health = flight::Health::kDegraded;
+  Px4OdometryOptions opt;
+  opt.quality_degraded = 30;
+  const auto degraded = to_vehicle_odometry(o, 0, opt);
+  EXPECT_EQ(degraded.quality, 30);
+  EXPECT_FALSE(std::isnan(degraded.position[0]));  // still a valid pose
   o.health = flight::Health::kInvalid;
   o.p_w_i = {1, 2, 3};
   const auto m = to_vehicle_odometry(o, 0);

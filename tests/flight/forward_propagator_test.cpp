@@ -212,6 +212,35 @@ TEST(ForwardPropagator, HealthGoesCorrectedImuOnlyInvalid) {
   EXPECT_EQ(out->health, Health::kCorrected);
 }
 
+TEST(ForwardPropagator, DegradedAnchorIsReportedUntilAHealthyOneAndAgesLikeAnyOther) {
+  FlightParams p = params_for(PropagationMode::kIntegrated);
+  p.corrected_max_age_s = 0.25;
+  p.imu_only_horizon_s = 1.0;
+  ForwardPropagator prop(p, {});
+  const Eigen::Vector3d f_hover(0, 0, kG);
+  auto step = [&](int k) {
+    auto out = prop.on_imu(sample(k * kPeriodNs, Eigen::Vector3d::Zero(), f_hover));
+    EXPECT_TRUE(out);
+    return out ? out->health : Health::kInvalid;
+  };
+  prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser(), /*degraded=*/true);
+  for (int k = 1; k <= 20; ++k) EXPECT_EQ(step(k), Health::kDegraded) << k;
+  // A healthy correction clears it; a degraded one sets it again.
+  prop.set_anchor(anchor_at(20 * kPeriodNs), small_covariance(), core::AccelNormaliser(), false);
+  EXPECT_EQ(step(21), Health::kCorrected);
+  prop.set_anchor(anchor_at(21 * kPeriodNs), small_covariance(), core::AccelNormaliser(), true);
+  EXPECT_EQ(step(22), Health::kDegraded);
+  // An older (guarded) healthy result does not clear the flag of the newer degraded anchor.
+  prop.set_anchor(anchor_at(10 * kPeriodNs), small_covariance(), core::AccelNormaliser(), false);
+  EXPECT_EQ(step(23), Health::kDegraded);
+  // Without corrections it ages into imu_only and invalid like a healthy anchor.
+  for (int k = 24; k <= 21 + 50; ++k) EXPECT_EQ(step(k), Health::kDegraded) << k;
+  EXPECT_EQ(step(21 + 51), Health::kImuOnly);
+  for (int k = 21 + 52; k <= 21 + 200; ++k) step(k);
+  EXPECT_EQ(step(21 + 201), Health::kInvalid);
+  EXPECT_EQ(to_string(Health::kDegraded), "degraded");
+}
+
 TEST(ForwardPropagator, LargeAnchorJumpBumpsResetCounter) {
   ForwardPropagator prop(params_for(PropagationMode::kIntegrated), {});
   prop.set_anchor(anchor_at(0), small_covariance(), core::AccelNormaliser());

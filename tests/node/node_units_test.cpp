@@ -105,6 +105,11 @@ TEST(NodeDiagnostics, LevelsFollowHealthAndInputs) {
   EXPECT_EQ(value(find(a, "frlio: odometry"), "health"), "corrected");
   EXPECT_EQ(find(a, "frlio: inputs").level, DiagnosticStatus::kOk);
 
+  st.outputs.health = flight::Health::kDegraded;
+  a = to_diagnostics(st, 0, "frlio");
+  EXPECT_EQ(find(a, "frlio: odometry").level, DiagnosticStatus::kWarn);
+  EXPECT_EQ(value(find(a, "frlio: odometry"), "health"), "degraded");
+
   st.outputs.health = flight::Health::kImuOnly;
   st.outputs.correction_age_s = 1.5;
   st.lidar.publishers = 0;

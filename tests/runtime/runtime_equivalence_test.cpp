@@ -200,5 +200,88 @@ TEST(Runtime, BaselineModePublishesOncePerScanWithZeroTwist) {
   }
 }
 
+// In the corridor (nothing constrains the position along it) the estimator flags its scans
+// kDegraded; the flight layer must carry that into the health of the outputs anchored on them,
+// at IMU rate and in the baseline mode, and keep the pose valid (finite).
+TEST(Runtime, DegenerateScansMakeTheOutputsDegraded) {
+  sim::FlightConfig config;
+  config.scene = "corridor";
+  config.trajectory = "hover";
+  config.duration_s = 8.0;
+  config.seed = 2;
+  const sim::SimulatedFlight f = sim::simulate(config);
+  for (OutputMode mode : {OutputMode::kImuRate, OutputMode::kScanRate}) {
+    Recorder rec;
+    RuntimeParams params;
+    params.mode = mode;
+    DeterministicRuntime det(pipeline_params(), params, rec);
+    feed(f, det);
+    det.finish();
+    const auto degraded_scans =
+        std::count(rec.scan_status.begin(), rec.scan_status.end(), core::ScanStatus::kDegraded);
+    const auto ok_scans =
+        std::count(rec.scan_status.begin(), rec.scan_status.end(), core::ScanStatus::kOk);
+    ASSERT_GE(degraded_scans, 9 * (degraded_scans + ok_scans) / 10) << "the corridor is degenerate";
+    std::size_t degraded = 0, corrected = 0;
+    for (const auto& out : rec.odometry) {
+      ASSERT_TRUE(out.p_w_i.allFinite());
+      if (out.health == flight::Health::kDegraded) ++degraded;
+      if (out.health == flight::Health::kCorrected) ++corrected;
+    }
+    ASSERT_GT(rec.odometry.size(), mode == OutputMode::kImuRate ? 1000u : 50u);
+    if (mode == OutputMode::kScanRate) {
+      // One output per updated scan: its health is exactly the scan's status.
+      const auto map_scans = std::count(rec.scan_status.begin(), rec.scan_status.end(),
+                                        core::ScanStatus::kMapInitialised);
+      EXPECT_EQ(degraded, static_cast<std::size_t>(degraded_scans));
+      EXPECT_EQ(corrected, static_cast<std::size_t>(ok_scans + map_scans));
+    } else {
+      EXPECT_GE(degraded, 9 * (degraded + corrected) / 10);
+    }
+  }
+}
+
+// Scans that arrive but register nothing (here: every point moved into the blind zone, as when
+// the sensor is covered) carry only the estimator's IMU prediction. They must not count as
+// corrections: the outputs age into imu_only instead of staying `corrected` while the flight
+// layer dead-reckons.
+TEST(Runtime, ScansWithoutRegistrationDoNotCountAsCorrections) {
+  sim::SimulatedFlight f = flight_fixture();
+  const int64_t t0 = f.imu.front().t_ns;
+  const int64_t blank_from = t0 + 5'000'000'000;
+  for (core::LidarPacket& packet : f.lidar) {
+    if (packet.stamp_ns < blank_from) continue;
+    for (core::LidarPoint& p : packet.points) p.x_m = p.y_m = p.z_m = 0.05f;  // inside `blind`
+  }
+  Recorder rec;
+  DeterministicRuntime det(pipeline_params(), RuntimeParams{}, rec);
+  feed(f, det);
+  det.finish();
+  ASSERT_FALSE(rec.odometry.empty());
+  std::size_t checked = 0;
+  const flight::FlightParams defaults = RuntimeParams{}.flight;
+  for (const auto& out : rec.odometry) {
+    ASSERT_TRUE(out.p_w_i.allFinite());
+    if (out.t_ns < blank_from - 200'000'000) {
+      EXPECT_NE(out.health, flight::Health::kImuOnly) << "before the blank scans";
+    }
+    // The last real scan may end up to one scan (0.1 s) after blank_from, plus its latency.
+    if (out.t_ns > blank_from + static_cast<int64_t>((defaults.corrected_max_age_s + 0.2) * 1e9)) {
+      ++checked;
+      EXPECT_TRUE(out.health == flight::Health::kImuOnly || out.health == flight::Health::kInvalid)
+          << "t = " << (out.t_ns - t0) * 1e-9 << " s: " << flight::to_string(out.health);
+    }
+  }
+  EXPECT_GT(checked, 300u);
+  // The estimator did see those scans (and found nothing to register).
+  const auto registered = std::count_if(rec.scan_status.begin(), rec.scan_status.end(), [](auto s) {
+    return s == core::ScanStatus::kOk || s == core::ScanStatus::kDegraded;
+  });
+  std::string statuses;
+  for (auto st : rec.scan_status) statuses += std::string(core::to_string(st)) + " ";
+  EXPECT_LT(registered, 55) << statuses;  // ~50 scans before 5 s, none after
+  EXPECT_GT(rec.scan_status.size(), 70u);
+}
+
 }  // namespace
 }  // namespace frlio::runtime
