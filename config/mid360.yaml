@@ -69,6 +69,14 @@ init:
   gravity_align: true              # z up, as PX4 expects
   acc_unit: auto                   # auto | g | m/s2 (Livox sends g)
 
+initial_cov:
+  # What the filter knows when init ends (FAST-LIO: 1 for both). The world frame is defined at the
+  # init pose, so its position is known exactly (1 mm), and the motion check passed, so the
+  # vehicle is at rest (1 cm/s). With 1 m and 1 m/s the first scans could move the pose freely
+  # along the arena's weakly observed z, and the map was built on that offset: mean RPE(1 s) of 50
+  # arena flights outside the accuracy table 1.55 -> 1.39 cm (docs/RESULTS.md, session 7).
+  pos_var: 1.0e-6                  # m^2
+  vel_var: 1.0e-4                  # (m/s)^2
 accumulator:
   mode: auto                       # packets shorter than half a window are grouped by time
   window_ms: 100.0                 # scan length, aligned to the first packet
