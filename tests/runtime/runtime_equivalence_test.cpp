@@ -41,15 +41,17 @@ struct Recorder : OutputSink {
   }
 };
 
+sim::SimulatedFlight simulate(const char* scene, const char* trajectory, uint64_t seed) {
+  sim::FlightConfig config;
+  config.scene = scene;
+  config.trajectory = trajectory;
+  config.duration_s = 8.0;
+  config.seed = seed;
+  return sim::simulate(config);
+}
+
 const sim::SimulatedFlight& flight_fixture() {
-  static const sim::SimulatedFlight flight = [] {
-    sim::FlightConfig config;
-    config.scene = "arena";
-    config.trajectory = "figure8";
-    config.duration_s = 8.0;
-    config.seed = 7;
-    return sim::simulate(config);
-  }();
+  static const sim::SimulatedFlight flight = simulate("arena", "figure8", 7);
   return flight;
 }
 
@@ -204,12 +206,7 @@ TEST(Runtime, BaselineModePublishesOncePerScanWithZeroTwist) {
 // kDegraded; the flight layer must carry that into the health of the outputs anchored on them,
 // at IMU rate and in the baseline mode, and keep the pose valid (finite).
 TEST(Runtime, DegenerateScansMakeTheOutputsDegraded) {
-  sim::FlightConfig config;
-  config.scene = "corridor";
-  config.trajectory = "hover";
-  config.duration_s = 8.0;
-  config.seed = 2;
-  const sim::SimulatedFlight f = sim::simulate(config);
+  const sim::SimulatedFlight f = simulate("corridor", "hover", 2);
   for (OutputMode mode : {OutputMode::kImuRate, OutputMode::kScanRate}) {
     Recorder rec;
     RuntimeParams params;
