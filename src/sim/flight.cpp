@@ -28,6 +28,7 @@ int64_t seconds_to_ns(double s) {
 void FlightConfig::make_ideal() {
   lidar_noise = false;
   imu.noise = false;
+  imu.jitter_sigma_s = 0.0;  // not applied without noise either; sim_info.yaml then says so
   imu.vibration = false;
   mocap.noise = false;
 }
