@@ -202,13 +202,19 @@ std::optional<FlightOutput> ForwardPropagator::on_imu(const core::ImuSample& sam
     out.t_ns = sample.t_ns;
     out.health = Health::kInvalid;
     last_output_ = out;
-    ++counters_.outputs;
+    count_output(out);
     return out;
   }
   FlightOutput out = make_output(sample, x, P);
   last_output_ = out;
-  ++counters_.outputs;
+  count_output(out);
   return out;
+}
+
+void ForwardPropagator::count_output(const FlightOutput& out) {
+  ++counters_.outputs;
+  const auto code = static_cast<std::size_t>(out.health);
+  if (code < counters_.outputs_by_health.size()) ++counters_.outputs_by_health[code];
 }
 
 FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const core::NavState& x,

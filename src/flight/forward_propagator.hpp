@@ -2,6 +2,8 @@
 // propagation (eqs. 1-4, chaining, anchor timestamp guard) and our integrated mode.
 #pragma once
 
+#include <array>
+
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -31,6 +33,9 @@ struct PropagatorCounters {
   uint64_t anchors_taken = 0;
   uint64_t anchors_guarded = 0;  ///< older than the current anchor: only biases/gravity taken
   uint64_t chains = 0;           ///< anchor replaced by the propagated state
+  /// Outputs by health, indexed by the Health code (0 corrected, 1 imu_only, 2 invalid,
+  /// 3 degraded).
+  std::array<uint64_t, 4> outputs_by_health{};
 };
 
 /// Not thread-safe: the runtime owns one per IMU thread and hands anchors over to it.
@@ -64,6 +69,7 @@ class ForwardPropagator {
   void step_integrated(const core::ImuSample& prev, const core::ImuSample& cur);
   FlightOutput make_output(const core::ImuSample& sample, const core::NavState& x,
                            const core::StateMatrix& P);
+  void count_output(const FlightOutput& out);
 
   FlightParams params_;
   core::ImuNoiseParams noise_;

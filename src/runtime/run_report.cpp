@@ -67,6 +67,9 @@ std::string to_markdown(const RunReport& r) {
     os << "| anchors applied between samples (off the latency path) | " << r.anchors_while_waiting
        << " |\n";
   }
+  const auto& h = r.propagator.outputs_by_health;
+  os << "| outputs by health: corrected / degraded / imu_only / invalid | " << h[0] << " / " << h[3]
+     << " / " << h[1] << " / " << h[2] << " |\n";
   os << "| scans processed | " << r.pipeline.scans_processed << " |\n";
   os << "| output resets (reset counter) | " << r.resets << " |\n";
   os << "| wall time (s) | " << r.wall_s << " |\n";
@@ -114,6 +117,10 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"anchors_taken\": " << r.propagator.anchors_taken
      << ",\n  \"anchors_guarded\": " << r.propagator.anchors_guarded
      << ",\n  \"chains\": " << r.propagator.chains
+     << ",\n  \"outputs_corrected\": " << r.propagator.outputs_by_health[0]
+     << ",\n  \"outputs_degraded\": " << r.propagator.outputs_by_health[3]
+     << ",\n  \"outputs_imu_only\": " << r.propagator.outputs_by_health[1]
+     << ",\n  \"outputs_invalid\": " << r.propagator.outputs_by_health[2]
      << ",\n  \"scans_processed\": " << r.pipeline.scans_processed
      << ",\n  \"resets\": " << r.resets
      << ",\n  \"imu_thread_fifo\": " << (r.imu_thread_fifo ? "true" : "false")

@@ -204,6 +204,12 @@ TEST(ForwardPropagator, HealthGoesCorrectedImuOnlyInvalid) {
       EXPECT_EQ(out->health, Health::kInvalid);
     }
   }
+  // 0.25 s corrected, 0.75 s imu_only, the rest invalid; the counters agree.
+  const auto& by_health = prop.counters().outputs_by_health;
+  EXPECT_EQ(by_health[static_cast<int>(Health::kCorrected)], 50u);
+  EXPECT_EQ(by_health[static_cast<int>(Health::kImuOnly)], 150u);
+  EXPECT_EQ(by_health[static_cast<int>(Health::kInvalid)], 100u);
+  EXPECT_EQ(by_health[static_cast<int>(Health::kDegraded)], 0u);
   // A correction brings it back.
   prop.set_anchor(anchor_at(300 * kPeriodNs), small_covariance(), core::AccelNormaliser());
   auto out =
