@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "commands.hpp"
 #include "dds/participant.hpp"
@@ -27,6 +28,7 @@ struct RunArgs {
   std::string interface;
   bool px4 = false;
   bool px4_north_aligned = false;
+  std::vector<int> px4_quality;  ///< corrected, degraded, imu_only (empty: the defaults)
   std::string out;
   double duration_s = 0;  ///< 0 = until a signal
   std::string lidar_msg = "auto";
@@ -96,6 +98,11 @@ int run(const RunArgs& a) {
   if (a.best_effort) opt.input_qos = dds::sensor_data_qos();
   opt.sink.px4 = a.px4;
   opt.sink.px4_options.world_is_north_aligned = a.px4_north_aligned;
+  if (a.px4_quality.size() == 3) {
+    opt.sink.px4_options.quality_corrected = static_cast<int8_t>(a.px4_quality[0]);
+    opt.sink.px4_options.quality_degraded = static_cast<int8_t>(a.px4_quality[1]);
+    opt.sink.px4_options.quality_imu_only = static_cast<int8_t>(a.px4_quality[2]);
+  }
   opt.imu_thread = a.imu_thread;
 
   dds::ParticipantOptions p;
@@ -180,6 +187,11 @@ void add_run_command(CLI::App& app, CommandStatus& status) {
                 "also publish px4_msgs/VehicleOdometry on /fmu/in/vehicle_visual_odometry");
   cmd->add_flag("--px4-north-aligned", args->px4_north_aligned,
                 "with --px4: the map x axis points east, send pose_frame NED (default FRD)");
+  cmd->add_option("--px4-quality", args->px4_quality,
+                  "with --px4: VehicleOdometry quality while corrected, degraded, imu_only "
+                  "(default 100 50 50; invalid sends 0; EKF2_EV_QMIN drops lower values)")
+      ->expected(3)
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--out,-o", args->out,
                   "write run_report.{md,json}, node_report.json and config.yaml here at exit");
   cmd->add_option("--duration", args->duration_s, "stop after this many seconds (0 = on signal)")
