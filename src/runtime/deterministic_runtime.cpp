@@ -60,18 +60,15 @@ void DeterministicRuntime::on_scan(const pipeline::ScanOutput& scan) {
   scan_total_.record_ns(static_cast<int64_t>(processing_us * 1e3));
   if (scan_has_state(scan)) {
     if (params_.mode == OutputMode::kImuRate) {
-      if (!scan_is_correction(scan)) {
-        sink_.on_scan(scan);  // a prediction only: the flight layer goes on dead-reckoning
-        return;
+      // A prediction-only scan is not handed over: the flight layer goes on dead-reckoning.
+      if (scan_is_correction(scan)) {
+        const int64_t latency_ns = params_.use_measured_latency
+                                       ? static_cast<int64_t>(processing_us * 1e3)
+                                       : params_.modelled_latency_ns;
+        const int64_t ready_ns = std::max(scan.end_ns, newest_imu_ns_) + latency_ns;
+        pending_.push_back(PendingAnchor{
+            ready_ns, make_anchor(scan, pipeline_->estimator().accel_normaliser(), 0)});
       }
-      const int64_t latency_ns = params_.use_measured_latency
-                                     ? static_cast<int64_t>(processing_us * 1e3)
-                                     : params_.modelled_latency_ns;
-      const int64_t ready_ns = std::max(scan.end_ns, newest_imu_ns_) + latency_ns;
-      pending_.push_back(PendingAnchor{
-          ready_ns, AnchorMessage{scan.result.state, scan.result.covariance,
-                                  pipeline_->estimator().accel_normaliser(), 0,
-                                  scan.result.status == core::ScanStatus::kDegraded}});
     } else {
       publish(baseline_output(scan));
     }

@@ -260,15 +260,13 @@ void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
       static_cast<int64_t>((scan.preprocess_ms * 1e3 + scan.result.timings.total_us) * 1e3));
   if (scan_has_state(scan)) {
     if (params_.mode == OutputMode::kImuRate) {
-      if (!scan_is_correction(scan)) {
-        sink_.on_scan(scan);  // a prediction only: the IMU thread goes on dead-reckoning
-        return;
+      // A prediction-only scan is not handed over: the IMU thread goes on dead-reckoning.
+      if (scan_is_correction(scan)) {
+        anchors_.publish(
+            make_anchor(scan, pipeline_->estimator().accel_normaliser(), wall_now_ns()));
+        // A polling IMU thread picks the anchor up before it polls; a blocked one is woken for it.
+        if (params_.imu_thread.spin_window_ns <= 0) imu_queue_.wake();
       }
-      anchors_.publish(AnchorMessage{scan.result.state, scan.result.covariance,
-                                     pipeline_->estimator().accel_normaliser(), wall_now_ns(),
-                                     scan.result.status == core::ScanStatus::kDegraded});
-      // A polling IMU thread picks the anchor up before it polls; a blocked one is woken for it.
-      if (params_.imu_thread.spin_window_ns <= 0) imu_queue_.wake();
     } else {
       const flight::FlightOutput out = baseline_output(scan);
       sink_.on_odometry(out, 0);

@@ -18,6 +18,12 @@ bool scan_is_correction(const pipeline::ScanOutput& scan) {
          s == core::ScanStatus::kDegraded;
 }
 
+AnchorMessage make_anchor(const pipeline::ScanOutput& scan, const core::AccelNormaliser& normaliser,
+                          int64_t ready_wall_ns) {
+  return AnchorMessage{scan.result.state, scan.result.covariance, normaliser, ready_wall_ns,
+                       scan.result.status == core::ScanStatus::kDegraded};
+}
+
 flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
   const core::NavState& x = scan.result.state;
   flight::FlightOutput out;

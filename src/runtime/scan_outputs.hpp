@@ -7,6 +7,7 @@
 #include "core/imu_model.hpp"
 #include "flight/flight_output.hpp"
 #include "pipeline/lio_pipeline.hpp"
+#include "runtime/anchor_exchange.hpp"
 
 namespace frlio::runtime {
 
@@ -19,6 +20,11 @@ namespace frlio::runtime {
 /// carries only the estimator's IMU prediction, which the flight layer already has: anchoring on
 /// it would reset the correction age and report `corrected` while it dead-reckons.
 [[nodiscard]] bool scan_is_correction(const pipeline::ScanOutput& scan);
+
+/// The anchor a correction scan hands to the flight layer (state, covariance, degraded flag).
+[[nodiscard]] AnchorMessage make_anchor(const pipeline::ScanOutput& scan,
+                                        const core::AccelNormaliser& normaliser,
+                                        int64_t ready_wall_ns);
 
 /// FAST-LIO behaviour: pose at scan end, covariance of THIS scan's posterior, twist left zero.
 /// Health: degraded / imu_only (a prediction, see scan_is_correction) / corrected.
