@@ -17,7 +17,13 @@ preprocess:
   voxel_size: 0.0                  # 0: the estimator downsamples after deskew (filter_size_surf)
 
 mapping:
-  acc_cov: 0.1
+  # Accelerometer variance per sample, (m/s^2)^2 (FAST-LIO's convention; FAST-LIO: 0.1). The
+  # Mid-360's BMI088-class accelerometer has 175 ug/sqrt(Hz) of white noise: 6e-4 per 200 Hz
+  # sample. 0.01 leaves a 17x margin for what a white-noise model leaves out (vibration aliases,
+  # scale errors). With 0.1 the filter explains a 0.1 m/s^2 error for seconds as noise, so it
+  # cannot use the IMU to hold the arena's weak z: RPE(1 s) over 78 arena flights 1.32 -> 1.08 cm
+  # (docs/RESULTS.md, session 8).
+  acc_cov: 0.01
   gyr_cov: 0.1
   b_acc_cov: 0.0001
   b_gyr_cov: 0.0001

@@ -1,21 +1,27 @@
 #!/usr/bin/env bash
-# Drift and re-convergence across a 1.5 s LiDAR dropout placed at seven start times of the 60 s
-# arena figure-eight (seed 1, the demo's flight) and at 30 s on three other seeds: simulate,
-# replay deterministically with the flight layer, evaluate. One line per case.
-# Usage: scripts/study/dropout_study.sh BUILD_DIR OUTDIR   (~2 min on one core)
+# Drift and re-convergence across a LiDAR dropout (1.5 s unless REMOVAL_S is given) placed at
+# seven start times of the 60 s arena figure-eight (seed 1, the demo's flight) and at 30 s on three
+# other seeds: simulate, replay deterministically with the flight layer, evaluate. One line per
+# case, then how the IMU-only drift grows with the time since the last scan (dropout_growth.py).
+# Usage: scripts/study/dropout_study.sh BUILD_DIR OUTDIR [REMOVAL_S [CONFIG.yaml]]   (~2 min on one
+# core; CONFIG: `frlio replay --config`, default the built-in config/mid360.yaml)
 set -euo pipefail
 frlio="$1/apps/frlio"
 out="$2"
+removal="${3:-1.5}"
+config_args=()
+[ -n "${4:-}" ] && config_args=(--config "$4")
 mkdir -p "$out"
 
 run() {
   local seed="$1" start="$2"
   local dir="$out/seed${seed}_start${start}"
   local end
-  end="$(awk "BEGIN{print $start + 1.5}")"
+  end="$(awk "BEGIN{print $start + $removal}")"
   "$frlio" sim --scene arena --trajectory figure8 --duration 60 --seed "$seed" --quiet \
-    --lidar-dropout "$start:1.5" --out "$dir/flight" > /dev/null
-  "$frlio" replay "$dir/flight" --flight --quiet --no-cloud --out "$dir/replay" > /dev/null
+    --lidar-dropout "$start:$removal" --out "$dir/flight" > /dev/null
+  "$frlio" replay "$dir/flight" --flight --quiet --no-cloud "${config_args[@]}" --out "$dir/replay" \
+    > /dev/null
   "$frlio" eval --est "$dir/replay/odometry.tum" --label flight-ready \
     --gt "$dir/flight/ground_truth_imu.tum" --dropout "$start:$end" --out "$dir/eval" \
     > "$dir/eval.txt"
@@ -28,3 +34,4 @@ run() {
 
 for start in 15 20 25 30 35 40 45; do run 1 "$start"; done
 for seed in 2 3 4; do run "$seed" 30; done
+python3 "$(dirname "$0")/dropout_growth.py" "$out" "$removal"

@@ -89,7 +89,7 @@ struct EstimatorParams {
   /// enters the map, while the young map fills in and the filter converges from its prior.
   double point_budget_warmup_s = 1.0;
   double surface_memory_cell_m = 0.3;  ///< cell of the remembered surface normals
-  /// Map insertion skips points that only repeat a mapped surface across a voxel face
+  /// Map insertion skips points that only repeat a mapped surface
   /// (map::InsertionCase::kSkipSurface). false: FAST-LIO, whose map keeps growing with noise.
   bool skip_represented_surface = false;
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane

@@ -30,12 +30,13 @@ InsertionCase classify_insertion(const Eigen::Vector3f& p_w,
     const Eigen::Vector3d n = plane.n.cast<double>().normalized();
     const double r = n.dot(p_w.cast<double>()) + double(plane.d);
     if (std::abs(r) < 0.25 * side) {
+      // Whichever side of a voxel face the noise put the point: deciding by the side would keep
+      // the points on the mapped voxel's side only, and pull each surface towards the voxel grid
+      // (docs/estimator.md, "Map insertion").
       const Eigen::Vector3f on_plane = (p_w.cast<double>() - r * n).cast<float>();
       const Eigen::Vector3d c_on = voxel_centre(on_plane, side);
-      if (c_on != c) {
-        for (const Eigen::Vector3f& q : nearest) {
-          if (voxel_centre(q, side) == c_on) return InsertionCase::kSkipSurface;
-        }
+      for (const Eigen::Vector3f& q : nearest) {
+        if (voxel_centre(q, side) == c_on) return InsertionCase::kSkipSurface;
       }
     }
   }

@@ -16,8 +16,8 @@ namespace frlio::map {
 struct MapInsertionParams {
   float voxel_m = 0.5f;      ///< mapping.filter_size_map (must equal the tree's voxel)
   int num_match_points = 5;  ///< neighbours the skip test needs (FAST-LIO NUM_MATCH_POINTS)
-  /// Skip a point that only repeats a mapped surface across a voxel face (kSkipSurface). Off:
-  /// FAST-LIO, whose map keeps filling the voxels beside each surface with range noise.
+  /// Skip a point that only repeats a mapped surface (kSkipSurface). Off: FAST-LIO, whose map
+  /// keeps filling the voxels beside each surface with range noise.
   bool skip_represented_surface = false;
 };
 
@@ -25,9 +25,9 @@ enum class InsertionCase {
   kDownsampled,  ///< case 3 (and: no neighbours, initial phase): insert with downsampling
   kPlain,        ///< case 1: nearest neighbour outside the voxel on every axis: insert as is
   kSkip,         ///< case 2: a neighbour is already closer to the voxel centre
-  /// Within voxel/4 of its fitted plane, and its projection onto the plane falls in another
-  /// voxel that already holds one of its neighbours: the surface is mapped there, the point is
-  /// range noise across a voxel face.
+  /// Within voxel/4 of its fitted plane, and its projection onto the plane falls in a voxel
+  /// (its own or another) that already holds one of its neighbours: the surface is mapped there,
+  /// and the point only adds range noise to it.
   kSkipSurface,
   kInvalid  ///< non-finite point: dropped
 };

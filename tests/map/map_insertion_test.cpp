@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "map/map_insertion.hpp"
 
@@ -86,6 +88,43 @@ TEST(MapInsertion, ApplyInsertsIntoTree) {
 
 namespace frlio::map {
 namespace {
+
+// A wall's noisy points are treated alike on both sides of a voxel face. Skipping only the ones
+// beyond the face kept those on the mapped side, so each wall's map points moved towards its
+// voxel's interior; where a wall crosses the grid at a slant, that tilts the mapped wall towards
+// the grid axes (measured: the arena map rotated by 2-3x the init levelling error).
+TEST(MapInsertion, SurfaceSkipDoesNotDependOnTheSideOfAVoxelFace) {
+  MapInsertionParams params{0.5f, 5};
+  params.skip_represented_surface = true;
+  const InsertionPlane wall{Eigen::Vector3f::UnitX(), -0.49f};  // x = 0.49, mapped in x < 0.5
+  const std::vector<Eigen::Vector3f> nn = {{0.48f, 0.1f, 0.12f},
+                                           {0.49f, 0.05f, 0.08f},
+                                           {0.47f, 0.12f, 0.05f},
+                                           {0.49f, 0.0f, 0.15f},
+                                           {0.48f, 0.15f, 0.02f}};
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  int inserted_inside = 0, inserted_beyond = 0, inside = 0, beyond = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3f p(0.49f + noise(rng), 0.1f, 0.1f);
+    const bool is_beyond = p.x() >= 0.5f;
+    (is_beyond ? beyond : inside) += 1;
+    const InsertionCase c = classify_insertion(p, nn, params, wall);
+    if (c == InsertionCase::kDownsampled || c == InsertionCase::kPlain) {
+      (is_beyond ? inserted_beyond : inserted_inside) += 1;
+    }
+  }
+  ASSERT_GT(inside, 500);
+  ASSERT_GT(beyond, 500);
+  // Every one of them is within voxel/4 of the mapped plane: none adds to the map, on either side.
+  EXPECT_EQ(inserted_inside, 0);
+  EXPECT_EQ(inserted_beyond, 0);
+  // Off, FAST-LIO's own rule decides; a point at the voxel centre's height and nearer it than
+  // every neighbour is inserted (downsampled) on the mapped side.
+  params.skip_represented_surface = false;
+  EXPECT_EQ(classify_insertion(Eigen::Vector3f(0.49f, 0.24f, 0.24f), nn, params, wall),
+            InsertionCase::kDownsampled);
+}
 
 // kSkipSurface: a wall at x = 0.5 (a voxel face, voxel 0.5 m) mapped in voxel x in [0, 0.5);
 // range noise puts a point at x = 0.52, in the empty voxel beyond the face.

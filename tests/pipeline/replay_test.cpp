@@ -107,6 +107,52 @@ TEST(PipelineEndToEnd, SimulatedFigureEightInMemoryTracksGroundTruth) {
   RecordProperty("ate_rmse_m", std::to_string(rmse));
 }
 
+// The world frame is levelled at init from the mean specific force, so it starts tilted by the
+// accelerometer bias over g (a few mrad); that tilt must stay, not grow. When map insertion
+// skipped a wall's noisy points on one side of a voxel face only, each wall's map points moved
+// towards its voxel's interior: the map rotated towards the voxel grid, and with it the pose
+// (this flight: roll / pitch error 3.1 / 3.1 -> 9.9 / 9.3 mrad in 30 s; every arena flight looked
+// at ended at 2-3x its init tilt).
+TEST(PipelineEndToEnd, AttitudeKeepsItsInitLevellingTiltOverAFlight) {
+  const sim::SimulatedFlight f = fly("figure8", 30.0, 1);
+  LioPipeline pl(pipeline_params(mid360_config()));
+  std::vector<std::pair<int64_t, Eigen::Vector3d>> tilt;  // world-frame rotation error, roll/pitch
+  pl.set_scan_observer([&](const ScanOutput& o) {
+    if (o.result.status != core::ScanStatus::kOk && o.result.status != core::ScanStatus::kDegraded)
+      return;
+    const Eigen::Matrix3d E =
+        o.result.state.R_w_i * f.truth->at(o.result.state.t_ns).R_w_i.transpose();
+    const Eigen::AngleAxisd aa(E);
+    tilt.emplace_back(o.result.state.t_ns, aa.angle() * aa.axis());
+  });
+  size_t i = 0, l = 0;
+  while (i < f.imu.size() || l < f.lidar.size()) {
+    const bool take_imu =
+        l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
+    if (take_imu) {
+      pl.add_imu(f.imu[i++]);
+    } else {
+      pl.add_lidar(f.lidar[l++]);
+    }
+  }
+  pl.finish();
+  ASSERT_GT(tilt.size(), 250u);
+  const Eigen::Vector2d first = tilt.front().second.head<2>();
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  int n_last = 0;
+  for (const auto& [t_ns, e] : tilt) {
+    if (t_ns >= tilt.back().first - 10'000'000'000) {
+      last += e.head<2>();
+      ++n_last;
+    }
+  }
+  last /= n_last;
+  std::printf("tilt at the first update %.2f %.2f mrad, over the last 10 s %.2f %.2f mrad\n",
+              1e3 * first.x(), 1e3 * first.y(), 1e3 * last.x(), 1e3 * last.y());
+  EXPECT_GT(first.norm(), 1e-3);  // the flight's accelerometer bias does tilt the levelling
+  EXPECT_LT((last - first).norm(), 2.5e-3) << "the attitude tilted away from its init levelling";
+}
+
 void write_sim_bag(const sim::SimulatedFlight& f, const std::string& dir) {
   io::BagWriteOptions opt;
   opt.format = io::BagFormat::kSqlite3;
