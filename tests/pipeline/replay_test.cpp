@@ -23,6 +23,7 @@
 #include "pipeline/lio_pipeline.hpp"
 #include "pipeline/replay.hpp"
 #include "sim/flight.hpp"
+#include "sim_feed.hpp"
 
 namespace frlio::pipeline {
 namespace {
@@ -125,17 +126,7 @@ TEST(PipelineEndToEnd, AttitudeKeepsItsInitLevellingTiltOverAFlight) {
     const Eigen::AngleAxisd aa(E);
     tilt.emplace_back(o.result.state.t_ns, aa.angle() * aa.axis());
   });
-  size_t i = 0, l = 0;
-  while (i < f.imu.size() || l < f.lidar.size()) {
-    const bool take_imu =
-        l >= f.lidar.size() || (i < f.imu.size() && f.imu_receive_ns[i] <= f.lidar_receive_ns[l]);
-    if (take_imu) {
-      pl.add_imu(f.imu[i++]);
-    } else {
-      pl.add_lidar(f.lidar[l++]);
-    }
-  }
-  pl.finish();
+  test::feed_in_receive_order(f, pl);
   ASSERT_GT(tilt.size(), 250u);
   const Eigen::Vector2d first = tilt.front().second.head<2>();
   Eigen::Vector2d last = Eigen::Vector2d::Zero();
