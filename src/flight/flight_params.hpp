@@ -54,8 +54,10 @@ struct FlightParams {
   double snap_after_gap_s = 0.5;
   /// A correction older than this makes the output `imu_only` (≈ 2.5 scan periods at 10 Hz).
   double corrected_max_age_s = 0.25;
-  /// IMU-only for longer than this: output flagged `invalid` (kept continuous, but untrusted).
-  double imu_only_horizon_s = 1.0;
+  /// IMU-only for longer than this: output flagged `invalid` (kept continuous, but untrusted;
+  /// PX4 gets NaN). 2 s covers the paper's 1.5 s dropout; the simulated dead reckoning drifts at
+  /// most 0.04 m by then (docs/RESULTS.md, dropout drift growth).
+  double imu_only_horizon_s = 2.0;
   /// An anchor that moves the output by more than this bumps the reset counter (a discontinuity).
   double reset_jump_m = 0.5;
   double reset_jump_rad = 0.1;
