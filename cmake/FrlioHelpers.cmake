@@ -2,6 +2,12 @@
 
 function(frlio_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  # A unity batch #includes each .cpp, so GCC takes a pimpl holding types of that file's
+  # anonymous namespace for a header class that could break the ODR; every such class here is
+  # defined in its own .cpp only.
+  if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
 endfunction()
 
 # frlio_add_library(NAME SOURCES ... [DEPS ...] [PUBLIC_DEPS ...])
