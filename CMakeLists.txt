@@ -86,7 +86,7 @@ endif()
 add_subdirectory(apps)
 
 if(FRLIO_BUILD_TESTS)
-  foreach(module core map flight runtime io sim eval pipeline output)
+  foreach(module core map flight runtime io sim eval pipeline output scripts)
     add_subdirectory(tests/${module})
   endforeach()
   if(FRLIO_WITH_DDS)

@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 CMAKE := cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(CMAKE_FLAGS)
 
-.PHONY: setup configure build test test-slow bench demo accuracy tsan fuzz-smoke format clean
+.PHONY: setup configure build test test-slow bench demo regression accuracy tsan fuzz-smoke format clean
 
 setup:
 	@bash scripts/setup.sh
@@ -36,6 +36,11 @@ demo: setup
 	  > $(DEMO_BUILD_DIR).configure.log 2>&1 || (cat $(DEMO_BUILD_DIR).configure.log; exit 1)
 	cmake --build $(DEMO_BUILD_DIR) -j $(JOBS) --target frlio
 	bash scripts/demo.sh $(DEMO_BUILD_DIR)
+
+# The demo, then its targets (scripts/check_targets.py): fails when accuracy, rate, latency or
+# dropout behaviour regress. The timing rows depend on the machine.
+regression: demo
+	python3 scripts/check_targets.py results/demo
 
 # The estimator's accuracy table (every scene x trajectory x IMU unit x LiDAR rate) into
 # results/accuracy/table.md; ACC_DURATION / ACC_JOBS etc. in scripts/accuracy_table.sh.

@@ -97,4 +97,6 @@ cat <<'PAPER'
 | v_z peak-to-peak unfiltered → filtered | – | 6.6 → 2.1 m/s |
 | drift across a 1.5 s LiDAR dropout | frozen | 0.49 m |
 PAPER
+log "targets (docs/RESULTS.md; \`make regression\` fails when one is short)"
+python3 "$(dirname "$0")/check_targets.py" "$out" --markdown "$out/targets.md" || true
 log "results in $out (plots in $out/eval and $out/eval_dropout)"
