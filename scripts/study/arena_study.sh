@@ -34,7 +34,7 @@ for f in "${list[@]}"; do
     continue
   fi
   errors="$("$frlio" eval --gt "$flights/$f/ground_truth_imu.tum" --est "$run/trajectory.tum" \
-    --no-plots --out "$run/eval" 2>&1 | grep -E "ATE RMSE|RPE 1.00 s RMSE" |
+    --no-plots --out "$run/eval" 2>&1 | grep -E "^\| (ATE RMSE \(cm\)|RPE 1.00 s RMSE)" |
     awk -F'|' '{gsub(/ /, "", $3); printf "%s ", $3}')"
   cpu="$(grep -i "per scan cpu" "$run/summary.txt" | head -1 | awk '{print $7}')"
   echo "$f $errors$cpu"

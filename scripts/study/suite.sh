@@ -12,7 +12,7 @@ for f in a_f8_s1 a_f8_s2 a_yaw_s3 a_agg_s4 w_f8_s5; do
   "$frlio" replay "$fl" --out "$out" -q "$@" > /dev/null 2>&1 || { echo "$f FAILED"; continue; }
   ax=$(python3 "$here/axis_error.py" "$fl/ground_truth_imu.tum" "$out/trajectory.tum" | sed 's/n=[0-9]*  rms about mean (cm)://')
   ev=$("$frlio" eval --gt "$fl/ground_truth_imu.tum" --est "$out/trajectory.tum" --no-plots --out "$out/eval" 2>&1 |
-    grep -E "ATE RMSE|RPE 1.00 s RMSE" | awk -F'|' '{printf "%s ", $3}')
+    grep -E "^\| (ATE RMSE \(cm\)|RPE 1.00 s RMSE)" | awk -F'|' '{printf "%s ", $3}')
   cpu=$(grep -i "per scan cpu" "$out/summary.txt" | head -1 | sed 's/ \+/ /g')
   printf "%-10s %s | ATE/RPE %s | %s\n" "$f" "$ax" "$ev" "$cpu"
 done

@@ -103,6 +103,18 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
     const Eigen::Vector3d& tr = r.alignment.transform.t;
     const std::vector<PoseSample> aligned_pairs = transform_poses(a.est, R, tr);
     r.ate = compute_ate(aligned_pairs, a.gt);
+    if (config.align == AlignMode::kOnsetWindow && a.est.size() >= 3) {
+      std::vector<Eigen::Vector3d> src(a.est.size()), dst(a.gt.size());
+      for (size_t k = 0; k < a.est.size(); ++k) {
+        src[k] = a.est[k].p_w_b;
+        dst[k] = a.gt[k].p_w_b;
+      }
+      const RigidAlignment whole = align_rigid(src, dst);
+      if (whole.well_conditioned) {
+        r.ate_rmse_whole_alignment_m =
+            compute_ate(transform_poses(a.est, whole.R, whole.t), a.gt).translation_m.rmse;
+      }
+    }
     for (double delta : config.rpe_deltas_s) {
       r.rpe.push_back(
           compute_rpe(aligned_pairs, a.gt, {delta, config.rpe_tolerance_s, config.rpe_all_pairs}));

@@ -45,6 +45,9 @@ struct EstimateResult {
   size_t dropped_gap = 0;
   AlignmentInfo alignment;
   AteResult ate;
+  /// Onset alignment only: the ATE RMSE after aligning over the whole overlap instead. Not the
+  /// paper's metric; it shows how much of the ATE the 5 s window's fit of the frame carries.
+  std::optional<double> ate_rmse_whole_alignment_m;
   std::vector<RpeResult> rpe;
   std::optional<VelocityResult> velocity_vs_mocap;
   std::optional<VelocityResult> velocity_vs_sim;

@@ -188,6 +188,9 @@ std::string to_json(const EvalReport& report) {
     stats(j, "translation", r.ate.translation_m, "m");
     stats(j, "rotation", r.ate.rotation_deg, "deg");
     j.end_object();
+    if (r.ate_rmse_whole_alignment_m) {
+      j.field("ate_rmse_whole_alignment_m", *r.ate_rmse_whole_alignment_m);
+    }
     j.key("rpe");
     j.begin_array();
     for (const RpeResult& rpe : r.rpe) {

@@ -67,6 +67,12 @@ std::string to_markdown(const EvalReport& report) {
   row("ATE max (cm)", [](const auto& r) { return num(r.ate.translation_m.max * 100, 1); });
   row("ATE σ (cm)", [](const auto& r) { return num(r.ate.translation_m.std * 100, 1); });
   row("ATE rotation RMSE (deg)", [](const auto& r) { return num(r.ate.rotation_deg.rmse, 2); });
+  if (any([](const auto& r) { return r.ate_rmse_whole_alignment_m.has_value(); })) {
+    row("ATE RMSE, whole-flight alignment (cm; reference)", [](const auto& r) {
+      return r.ate_rmse_whole_alignment_m ? num(*r.ate_rmse_whole_alignment_m * 100, 1)
+                                          : std::string("–");
+    });
+  }
   const size_t deltas = report.estimates.empty() ? 0 : report.estimates.front().rpe.size();
   for (size_t k = 0; k < deltas; ++k) {
     const std::string d = num(report.estimates.front().rpe[k].delta_s, 2);

@@ -95,6 +95,14 @@ TEST(Evaluate, WholeAndNoneAlignment) {
   // Whole-trajectory alignment minimises the summed squared error over all pairs, so no other
   // rigid transform (the onset-window one included) can give a lower RMSE.
   EXPECT_LE(whole.estimates[0].ate.translation_m.rmse, onset.estimates[0].ate.translation_m.rmse);
+  // The onset report carries the whole-flight figure beside its own; the others do not.
+  ASSERT_TRUE(onset.estimates[0].ate_rmse_whole_alignment_m.has_value());
+  EXPECT_NEAR(*onset.estimates[0].ate_rmse_whole_alignment_m,
+              whole.estimates[0].ate.translation_m.rmse, 1e-12);
+  EXPECT_GT(onset.estimates[0].ate.translation_m.rmse,
+            *onset.estimates[0].ate_rmse_whole_alignment_m + 0.01);  // the later drift
+  EXPECT_FALSE(whole.estimates[0].ate_rmse_whole_alignment_m.has_value());
+  EXPECT_FALSE(none.estimates[0].ate_rmse_whole_alignment_m.has_value());
 }
 
 TEST(Evaluate, NoOverlapIsAWarningNotACrash) {
