@@ -1,9 +1,11 @@
 // Umeyama rigid alignment and motion onset (see alignment.hpp).
 #include "eval/alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 namespace frlio::eval {
@@ -32,6 +34,12 @@ RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src,
     sigma += (dst[k] - mean_dst) * (src[k] - mean_src).transpose();
   }
   sigma /= n;
+  Eigen::Matrix3d dst_cov = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& d : dst) dst_cov += (d - mean_dst) * (d - mean_dst).transpose();
+  const Eigen::Vector3d dst_var =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(dst_cov / n, Eigen::EigenvaluesOnly)
+          .eigenvalues();  // ascending
+  for (int i = 0; i < 3; ++i) out.dst_spread_m(i) = std::sqrt(std::max(dst_var(2 - i), 0.0));
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sigma, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
   if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0) S(2, 2) = -1;

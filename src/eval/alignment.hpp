@@ -17,6 +17,10 @@ struct RigidAlignment {
   /// line is then not determined by the data (σ₂/σ₁ of the cross-covariance below 1e-6).
   bool well_conditioned = false;
   std::string problem;  ///< why not well conditioned (empty otherwise)
+  /// RMS distance of the dst points from their mean along each principal axis, largest first.
+  /// The second one bounds how well the rotation is determined: noise e over a spread s tilts
+  /// the fit by about e / (s √n), and errors correlated with position by far more.
+  Eigen::Vector3d dst_spread_m = Eigen::Vector3d::Zero();
 };
 
 RigidAlignment align_rigid(std::span<const Eigen::Vector3d> src,

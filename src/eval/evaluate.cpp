@@ -7,6 +7,10 @@
 namespace frlio::eval {
 namespace {
 
+// Below this second principal spread of the onset window's ground truth the fitted rotation is
+// flagged: 1 cm of error then tilts it by ~0.1 rad / √n, and correlated error by more.
+constexpr double kMinAlignmentSpread_m = 0.1;
+
 std::string seconds(int64_t t_ns) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.3f", static_cast<double>(t_ns) * 1e-9);
@@ -39,6 +43,16 @@ AlignmentInfo compute_alignment(const Association& a, const EvalConfig& config,
     dst.push_back(a.gt[k].p_w_b);
   }
   info.transform = align_rigid(src, dst);
+  if (config.align == AlignMode::kOnsetWindow && info.transform.well_conditioned &&
+      info.transform.dst_spread_m(1) < kMinAlignmentSpread_m) {
+    char spread[96];
+    std::snprintf(spread, sizeof(spread), "%.3f m RMS across its second principal axis",
+                  info.transform.dst_spread_m(1));
+    warnings.push_back("alignment window [" + seconds(info.window.start_ns) + ", " +
+                       seconds(info.window.end_ns) + "] s: the ground truth spans only " + spread +
+                       ", so the fitted rotation is poorly determined; the ATE rotation error, "
+                       "and the translation error far from the window, carry its error");
+  }
   if (!info.transform.well_conditioned) {
     warnings.push_back("alignment over [" + seconds(info.window.start_ns) + ", " +
                        seconds(info.window.end_ns) + "] s with " + std::to_string(src.size()) +

@@ -175,6 +175,7 @@ std::string to_json(const EvalReport& report) {
     j.field("window_end_ns", r.alignment.window.end_ns);
     j.field("pairs", r.alignment.transform.count);
     j.field("well_conditioned", r.alignment.transform.well_conditioned);
+    j.vec3("gt_spread_m", r.alignment.transform.dst_spread_m);
     j.key("R_gt_est");
     j.begin_array();
     for (int row = 0; row < 3; ++row) {

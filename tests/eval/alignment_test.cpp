@@ -47,6 +47,25 @@ TEST(Alignment, FlagsCollinearAndTooFewPoints) {
   EXPECT_EQ(align_rigid(std::vector<Eigen::Vector3d>{}, std::vector<Eigen::Vector3d>{}).count, 0u);
 }
 
+TEST(Alignment, ReportsThePrincipalSpreadOfTheTarget) {
+  // A 2 x 0.4 m rectangle's corners, rotated: RMS distances 1 and 0.2 m from the centre along
+  // its sides, 0 across its plane.
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, 1, -0.4).normalized()).toRotationMatrix();
+  std::vector<Eigen::Vector3d> src, dst;
+  for (const double x : {-1.0, 1.0}) {
+    for (const double y : {-0.2, 0.2}) {
+      src.emplace_back(x, y, 0.0);
+      dst.push_back(R * src.back() + Eigen::Vector3d(3, -1, 2));
+    }
+  }
+  const RigidAlignment a = align_rigid(src, dst);
+  EXPECT_TRUE(a.well_conditioned);
+  EXPECT_NEAR(a.dst_spread_m(0), 1.0, 1e-9);
+  EXPECT_NEAR(a.dst_spread_m(1), 0.2, 1e-9);
+  EXPECT_NEAR(a.dst_spread_m(2), 0.0, 1e-6);
+}
+
 TEST(MotionOnset, CraftedSpeedProfile) {
   // 100 Hz: still until 1.0 s, a 0.2 s blip at 0.2 m/s (too short), still, then 0.15 m/s from 2.0
   // s.

@@ -105,6 +105,36 @@ TEST(Evaluate, WholeAndNoneAlignment) {
   EXPECT_FALSE(none.estimates[0].ate_rmse_whole_alignment_m.has_value());
 }
 
+TEST(Evaluate, WarnsWhenTheOnsetWindowBarelyMoves) {
+  Scenario sc = make_scenario();
+  const EvalReport wide = evaluate(sc.gt, std::span<const Estimate>(&sc.est, 1), EvalConfig{});
+  for (const std::string& w : wide.estimates[0].warnings) {
+    EXPECT_EQ(w.find("poorly determined"), std::string::npos) << w;
+  }
+  EXPECT_GT(wide.estimates[0].alignment.transform.dst_spread_m(1), 0.1);
+  // A hover-like start: 4 cm of motion over the window. Fast enough to count as motion onset
+  // (> 0.1 m/s), too small to fix a rotation.
+  GroundTruth gt;
+  Estimate est;
+  est.label = "hover";
+  for (int k = 0; k <= 4000; ++k) {
+    const double t = k * 0.005;
+    const double s = std::max(0.0, t - 2.0);
+    const Eigen::Vector3d p(0.04 * std::sin(3.0 * s), 0.04 * std::sin(4.0 * s),
+                            1.0 + 0.02 * std::sin(2.0 * s));
+    gt.poses.push_back(pose(t, p, yaw(0.1 * s)));
+    est.poses.push_back(gt.poses.back());
+  }
+  const EvalReport small = evaluate(gt, std::span<const Estimate>(&est, 1), EvalConfig{});
+  ASSERT_TRUE(small.onset.found);
+  EXPECT_LT(small.estimates[0].alignment.transform.dst_spread_m(1), 0.1);
+  bool warned = false;
+  for (const std::string& w : small.estimates[0].warnings) {
+    warned = warned || w.find("poorly determined") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+
 TEST(Evaluate, NoOverlapIsAWarningNotACrash) {
   GroundTruth gt;
   for (int k = 0; k < 100; ++k) gt.poses.push_back(pose(k * 0.01, {0, 0, 0}));
