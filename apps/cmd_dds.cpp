@@ -268,7 +268,8 @@ void add_dds_commands(CLI::App& app, CommandStatus& status) {
   p->add_flag("--loop,-l", play->loop, "start over at the end");
   p->add_option("--topics", play->topics, "only these topics");
   p->add_option("--wait-for-subscribers", play->wait_s,
-                "seconds to wait for a subscriber before playing (0 = do not wait)")
+                "seconds to wait for a subscriber before playing, then up to 0.5 s for the other "
+                "topics' (0 = do not wait)")
       ->check(CLI::NonNegativeNumber);
   play->domain.add_to(p);
   p->callback([play, &status] { guarded(status, "play", [&] { return run_play(*play); }); });

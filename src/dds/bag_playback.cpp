@@ -59,10 +59,23 @@ PlayReport play_bag(Participant& participant, io::BagReader& bag, const PlayOpti
   if (options.wait_for_subscribers.count() > 0) {
     // Any played topic matching is enough; report the first topic's failure otherwise.
     const auto deadline = std::chrono::steady_clock::now() + options.wait_for_subscribers;
-    bool any = false;
-    while (!any && std::chrono::steady_clock::now() < deadline) {
-      for (auto& [name, p] : played) any = any || p.publisher->status().matched > 0;
-      if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    auto count_matched = [&played] {
+      std::size_t n = 0;
+      for (auto& [name, p] : played) n += p.publisher->status().matched > 0 ? 1 : 0;
+      return n;
+    };
+    std::size_t matched = 0;
+    while ((matched = count_matched()) == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const bool any = matched > 0;
+    // The rest of a consumer's readers follow within milliseconds; a topic nobody reads costs
+    // the grace once.
+    const auto grace_end =
+        std::min(deadline, std::chrono::steady_clock::now() + options.match_grace);
+    while (any && matched < played.size() && std::chrono::steady_clock::now() < grace_end) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      matched = count_matched();
     }
     if (!any) {
       report.match_warning = "no subscriber matched " + played.begin()->first +

@@ -19,8 +19,11 @@ struct PlayOptions {
   bool loop = false;                ///< start over at the end (until keep_going says stop)
   std::vector<std::string> topics;  ///< only these (empty = every supported topic)
   /// Before the first message, wait up to this long for a subscriber on any played topic (volatile
-  /// samples sent before a match are lost). 0 = do not wait.
+  /// samples sent before a match are lost), then up to match_grace more (within the same limit)
+  /// for the other played topics: a node's readers are discovered one after another, and its
+  /// LiDAR reader matching 10 ms after its IMU reader would lose the first packet. 0 = do not wait.
   std::chrono::milliseconds wait_for_subscribers{1000};
+  std::chrono::milliseconds match_grace{500};
   QosProfile qos = ros_default_qos();
 };
 

@@ -3,8 +3,8 @@
 find_package(CycloneDDS REQUIRED)
 frlio_add_gtest(frlio_dds_tests
   SOURCES ros2_names_test.cpp px4_conversion_test.cpp sample_checks_test.cpp echo_format_test.cpp
-    pubsub_test.cpp qos_mismatch_test.cpp
-  LIBS frlio_dds frlio_io_codec CycloneDDS::ddsc
+    pubsub_test.cpp qos_mismatch_test.cpp play_test.cpp
+  LIBS frlio_dds frlio_io_codec frlio_io_bag CycloneDDS::ddsc
   TIMEOUT 60)
 # The idlc header (descriptors live in frlio_dds) for the raw-API XCDR2 writer.
 target_include_directories(frlio_dds_tests PRIVATE
