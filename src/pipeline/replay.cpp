@@ -72,7 +72,16 @@ const std::vector<std::string> kCsvColumns = {"t_s",
                                               "weak_axis_y",
                                               "weak_axis_z",
                                               "weak_axis_information",
-                                              "weak_axis_facing_points"};
+                                              "weak_axis_facing_points",
+                                              "b_g_x",
+                                              "b_g_y",
+                                              "b_g_z",
+                                              "b_a_x",
+                                              "b_a_y",
+                                              "b_a_z",
+                                              "g_x",
+                                              "g_y",
+                                              "g_z"};
 
 }  // namespace
 
@@ -134,7 +143,16 @@ ReplaySummary run_replay(const ReplayOptions& options) {
            r.weak_axis_position.y(),
            r.weak_axis_position.z(),
            r.weak_axis_information,
-           static_cast<double>(r.weak_axis_facing_points)};
+           static_cast<double>(r.weak_axis_facing_points),
+           r.state.b_g.x(),
+           r.state.b_g.y(),
+           r.state.b_g.z(),
+           r.state.b_a.x(),
+           r.state.b_a.y(),
+           r.state.b_a.z(),
+           r.state.g_w.x(),
+           r.state.g_w.y(),
+           r.state.g_w.z()};
     csv.write_row(row);
     total.push_back(total_ms);
     cpu.push_back(o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3);
