@@ -117,6 +117,7 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
     const Eigen::Vector3d& tr = r.alignment.transform.t;
     const std::vector<PoseSample> aligned_pairs = transform_poses(a.est, R, tr);
     r.ate = compute_ate(aligned_pairs, a.gt);
+    r.tilt_deg = compute_tilt_deg(a.est, a.gt);
     if (config.align == AlignMode::kOnsetWindow && a.est.size() >= 3) {
       std::vector<Eigen::Vector3d> src(a.est.size()), dst(a.gt.size());
       for (size_t k = 0; k < a.est.size(); ++k) {

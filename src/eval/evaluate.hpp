@@ -48,6 +48,8 @@ struct EstimateResult {
   /// Onset alignment only: the ATE RMSE after aligning over the whole overlap instead. Not the
   /// paper's metric; it shows how much of the ATE the 5 s window's fit of the frame carries.
   std::optional<double> ate_rmse_whole_alignment_m;
+  /// Roll/pitch error against gravity on the unaligned poses (compute_tilt_deg).
+  ErrorStats tilt_deg;
   std::vector<RpeResult> rpe;
   std::optional<VelocityResult> velocity_vs_mocap;
   std::optional<VelocityResult> velocity_vs_sim;

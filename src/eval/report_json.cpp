@@ -189,6 +189,10 @@ std::string to_json(const EvalReport& report) {
     stats(j, "translation", r.ate.translation_m, "m");
     stats(j, "rotation", r.ate.rotation_deg, "deg");
     j.end_object();
+    j.key("tilt_vs_gravity");
+    j.begin_object();
+    stats(j, "unaligned", r.tilt_deg, "deg");
+    j.end_object();
     if (r.ate_rmse_whole_alignment_m) {
       j.field("ate_rmse_whole_alignment_m", *r.ate_rmse_whole_alignment_m);
     }

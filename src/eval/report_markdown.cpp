@@ -67,6 +67,8 @@ std::string to_markdown(const EvalReport& report) {
   row("ATE max (cm)", [](const auto& r) { return num(r.ate.translation_m.max * 100, 1); });
   row("ATE σ (cm)", [](const auto& r) { return num(r.ate.translation_m.std * 100, 1); });
   row("ATE rotation RMSE (deg)", [](const auto& r) { return num(r.ate.rotation_deg.rmse, 2); });
+  row("Tilt vs gravity RMSE / max (deg; unaligned, gt z up)",
+      [](const auto& r) { return num(r.tilt_deg.rmse, 3) + " / " + num(r.tilt_deg.max, 3); });
   if (any([](const auto& r) { return r.ate_rmse_whole_alignment_m.has_value(); })) {
     row("ATE RMSE, whole-flight alignment (cm; reference)", [](const auto& r) {
       return r.ate_rmse_whole_alignment_m ? num(*r.ate_rmse_whole_alignment_m * 100, 1)

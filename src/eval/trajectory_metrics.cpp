@@ -47,6 +47,20 @@ AteResult compute_ate(std::span<const PoseSample> est, std::span<const PoseSampl
   return out;
 }
 
+ErrorStats compute_tilt_deg(std::span<const PoseSample> est, std::span<const PoseSample> gt) {
+  if (est.size() != gt.size()) {
+    throw std::invalid_argument("compute_tilt_deg: est and gt sizes differ");
+  }
+  std::vector<double> tilt(est.size());
+  for (size_t k = 0; k < est.size(); ++k) {
+    const Eigen::Vector3d up_est = est[k].q_w_b.conjugate() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up_gt = gt[k].q_w_b.conjugate() * Eigen::Vector3d::UnitZ();
+    // atan2 of |a×b| and a·b: accurate at small angles, where acos is not.
+    tilt[k] = std::atan2(up_est.cross(up_gt).norm(), up_est.dot(up_gt)) * 180.0 / M_PI;
+  }
+  return compute_stats(tilt);
+}
+
 void RpeOptions::validate() const {
   if (!(delta_s > 0)) throw std::invalid_argument("rpe.delta_s must be > 0");
 }

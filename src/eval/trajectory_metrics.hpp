@@ -47,6 +47,12 @@ struct RpeResult {
 RpeResult compute_rpe(std::span<const PoseSample> est, std::span<const PoseSample> gt,
                       const RpeOptions& options);
 
+/// Tilt against gravity: for each pair, the angle between the estimate's and the ground truth's
+/// world z axes seen from the body, acos((R_estᵀ e_z)·(R_gtᵀ e_z)) in degrees. Needs no alignment
+/// and ignores heading (a yaw offset between the world frames gives 0), so on unaligned poses it
+/// is the roll/pitch error a flight controller sees, provided the ground-truth world is z up.
+ErrorStats compute_tilt_deg(std::span<const PoseSample> est, std::span<const PoseSample> gt);
+
 /// Rotation angle of q in degrees, in [0, 180].
 double rotation_angle_deg(const Eigen::Quaterniond& q);
 

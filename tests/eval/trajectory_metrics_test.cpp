@@ -37,6 +37,29 @@ TEST(Ate, RotationErrorIsTheRelativeAngle) {
   EXPECT_NEAR(rotation_angle_deg(yaw(M_PI)), 180.0, 1e-10);
 }
 
+TEST(Tilt, IsTheRollPitchErrorAndIgnoresAHeadingOffset) {
+  std::vector<PoseSample> gt, yawed, tilted;
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Quaterniond q = yaw(0.3 * t) * Eigen::Quaterniond(Eigen::AngleAxisd(
+                                                    0.2 * std::sin(t), Eigen::Vector3d::UnitX()));
+    gt.push_back(pose(t, Eigen::Vector3d(t, 0, 1), q));
+    // A world frame turned about z, and shifted: no tilt.
+    yawed.push_back(pose(t, Eigen::Vector3d(5, t, 0), yaw(1.2) * q));
+    // A world frame tilted by 10 mrad about a horizontal axis.
+    tilted.push_back(
+        pose(t, gt.back().p_w_b,
+             Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d(0.6, 0.8, 0))) * q));
+  }
+  const ErrorStats none = compute_tilt_deg(yawed, gt);
+  EXPECT_LT(none.max, 1e-6);
+  const ErrorStats ten = compute_tilt_deg(tilted, gt);
+  EXPECT_NEAR(ten.rmse, 0.01 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(ten.min, 0.01 * 180.0 / M_PI, 1e-9);
+  EXPECT_THROW((void)compute_tilt_deg(std::span<const PoseSample>(tilted).first(3), gt),
+               std::invalid_argument);
+}
+
 TEST(Rpe, ScaleDriftGivesConstantRelativeError) {
   // gt moves 1 m/s along x; the estimate 1.02 m/s: over Δ = 1 s every pair is 2 cm off.
   std::vector<PoseSample> gt, est;
