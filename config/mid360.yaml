@@ -105,6 +105,8 @@ flight:
   position_filter: raw             # raw (as the paper): corrections arrive as 10 Hz steps of a
                                    # few mm | predictive: smoothed, +0.2 cm RPE(1 s) (docs/flight.md)
   snap_after_gap_s: 0.5            # the first correction after a longer gap is published at once
+  level_output: true               # outputs in the frame the estimated gravity levels (z up);
+                                   # the map keeps init's tilt (accelerometer bias / g)
   imu_only_horizon_s: 2.0          # IMU-only output older than this is flagged invalid (PX4
                                    # gets NaN); covers a 1.5 s dropout, drift <= 0.04 m in
                                    # simulation (docs/RESULTS.md)

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/so3.hpp"
+#include "flight/level_frame.hpp"
 
 namespace frlio::flight {
 
@@ -222,17 +223,21 @@ FlightOutput ForwardPropagator::make_output(const core::ImuSample& sample, const
   FlightOutput out;
   out.t_ns = sample.t_ns;
   const Eigen::Matrix3d R = core::so3::normalise(x.R_w_i);
-  out.p_w_i_raw = x.p_w_i;
-  out.q_w_i_raw = Eigen::Quaterniond(R).normalized();
-  out.v_w_raw = x.v_w;
+  // World = map rotated to the estimated gravity; body-frame values are the same in both.
+  const Eigen::Matrix3d W =
+      params_.level_output ? level_rotation(x.g_w) : Eigen::Matrix3d::Identity();
+  out.p_w_i_raw = W * x.p_w_i;
+  out.q_w_i_raw = Eigen::Quaterniond(W * R).normalized();
+  out.v_w_raw = W * x.v_w;
   out.v_i_raw = R.transpose() * x.v_w;
   out.omega_i_raw = sample.gyro_rad_s - x.b_g;
   out.a_i_raw = normaliser_.to_m_s2(sample.acc_raw) - x.b_a + R.transpose() * x.g_w;
 
   // Pose covariance: position, and the right-perturbation attitude error rotated to world:
-  // J = diag(I, R) on the (p, R) block (the only columns it touches).
+  // J = diag(W, W R) on the (p, R) block (the only columns it touches).
   Eigen::Matrix<double, 6, 6> J_pose = Eigen::Matrix<double, 6, 6>::Identity();
-  J_pose.block<3, 3>(3, 3) = R;
+  J_pose.block<3, 3>(0, 0) = W;
+  J_pose.block<3, 3>(3, 3) = W * R;
   static_assert(core::kIdxP == 0 && core::kIdxR == 3, "p, R expected at 0-5");
   out.pose_covariance.noalias() = J_pose * P.topLeftCorner<6, 6>() * J_pose.transpose();
   // Twist covariance: δv_i = Rᵀδv + [v_i]× δθ, δω = −δb_g + gyro white noise; J touches only the

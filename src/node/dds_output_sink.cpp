@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <ctime>
 
+#include "flight/level_frame.hpp"
 #include "io/codec/message_types.hpp"
 #include "runtime/flight_runtime.hpp"
 #include "runtime/scan_outputs.hpp"
@@ -91,8 +92,15 @@ void DdsOutputSink::on_path(const std::vector<runtime::PathPose>& poses) {
 
 void DdsOutputSink::on_scan(const pipeline::ScanOutput& scan) {
   if (cloud_ && runtime::scan_has_state(scan)) {
-    count_write(cloud_->publish(output::to_cloud(scan.result.registered_points_w,
-                                                 scan.result.state.t_ns, options_.frames)));
+    const std::vector<Eigen::Vector3f>* points = &scan.result.registered_points_w;
+    if (options_.level_clouds) {
+      const Eigen::Matrix3f W = flight::level_rotation(scan.result.state.g_w).cast<float>();
+      levelled_.resize(points->size());
+      for (std::size_t k = 0; k < points->size(); ++k) levelled_[k] = W * (*points)[k];
+      points = &levelled_;
+    }
+    count_write(
+        cloud_->publish(output::to_cloud(*points, scan.result.state.t_ns, options_.frames)));
     clouds_.fetch_add(1, std::memory_order_relaxed);
   }
   if (observer_ != nullptr) observer_->on_scan(scan);

@@ -28,6 +28,8 @@ struct SinkOptions {
   bool publish_tf = true;
   bool publish_path = true;
   bool publish_cloud = true;
+  /// /cloud_registered in the gravity-aligned frame of /odom (flight.level_output).
+  bool level_clouds = true;
   bool px4 = false;  ///< also px4_msgs/VehicleOdometry on px4_topic (best effort, as PX4 reads)
   std::string px4_topic = "/fmu/in/vehicle_visual_odometry";
   dds::Px4OdometryOptions px4_options;
@@ -70,6 +72,7 @@ class DdsOutputSink : public runtime::OutputSink {
   SinkOptions options_;
   runtime::OutputSink* observer_;
   std::unique_ptr<dds::Publisher> odom_, tf_, path_, cloud_, px4_;
+  std::vector<Eigen::Vector3f> levelled_;  // mapping thread only (on_scan)
 
   std::atomic<uint64_t> odometry_{0}, px4_count_{0}, paths_{0}, clouds_{0}, write_errors_{0};
   // One lock per output, held for a few stores; the diagnostics thread takes it once a second.

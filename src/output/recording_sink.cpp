@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "flight/level_frame.hpp"
 #include "io/bag/bag_writer.hpp"
 #include "io/codec/cdr.hpp"
 #include "io/codec/message_definitions.hpp"
@@ -40,8 +41,11 @@ void RecordingSink::on_scan(const pipeline::ScanOutput& scan) {
   cloud.t_ns = scan.result.state.t_ns;
   const auto& pts = scan.result.registered_points_w;
   const std::size_t stride = std::max<std::size_t>(1, options_.cloud_stride);
+  const Eigen::Matrix3f W = (options_.level_clouds ? flight::level_rotation(scan.result.state.g_w)
+                                                   : Eigen::Matrix3d::Identity())
+                                .cast<float>();
   cloud.points_w.reserve(pts.size() / stride + 1);
-  for (std::size_t k = 0; k < pts.size(); k += stride) cloud.points_w.push_back(pts[k]);
+  for (std::size_t k = 0; k < pts.size(); k += stride) cloud.points_w.push_back(W * pts[k]);
   clouds_.push_back(std::move(cloud));
 }
 

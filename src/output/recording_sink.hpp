@@ -18,7 +18,9 @@ struct RecordingOptions {
   FrameNames frames;
   bool record_clouds = true;     ///< keep each scan's registered points for /cloud_registered
   std::size_t cloud_stride = 1;  ///< keep every n-th registered point
-  bool wall_times = true;        ///< write the publish wall time (recv_t) of each output to the CSV
+  /// Clouds in the gravity-aligned frame of the odometry (flight.level_output).
+  bool level_clouds = true;
+  bool wall_times = true;  ///< write the publish wall time (recv_t) of each output to the CSV
   /// Odometry outputs the run is expected to give: their memory is allocated and touched before
   /// the run (~0.9 kB each), so recording takes no page fault on the IMU thread; more still work.
   std::size_t expected_outputs = 1 << 14;  // 82 s at 200 Hz

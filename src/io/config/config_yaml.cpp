@@ -363,6 +363,7 @@ void read_flight(SectionReader r, FrlioConfig& c, bool vel_filter_alpha_given) {
   r.get_enum("velocity_filter", f.velocity_filter,
              EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), false);
   r.get("snap_after_gap_s", f.snap_after_gap_s);
+  r.get("level_output", f.level_output);
   r.get("corrected_max_age_s", f.corrected_max_age_s);
   r.get("imu_only_horizon_s", f.imu_only_horizon_s);
   r.get("reset_jump_m", f.reset_jump_m);
@@ -643,6 +644,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("velocity_filter",
        enum_name(EnumNames<flight::VelocityFilterMode>(kVelocityFilterModes), f.velocity_filter));
   w.kv("snap_after_gap_s", number(f.snap_after_gap_s));
+  w.kv("level_output", boolean(f.level_output));
   w.kv("corrected_max_age_s", number(f.corrected_max_age_s));
   w.kv("imu_only_horizon_s", number(f.imu_only_horizon_s));
   w.kv("reset_jump_m", number(f.reset_jump_m));
