@@ -55,7 +55,8 @@ struct FlightParams {
   /// A correction older than this makes the output `imu_only` (≈ 2.5 scan periods at 10 Hz).
   double corrected_max_age_s = 0.25;
   /// Outputs in the gravity-aligned frame: the map frame rotated by flight::level_rotation of the
-  /// estimated gravity (flight/level_frame.hpp). false: the map frame, as init levelled it.
+  /// estimated gravity (flight/level_frame.hpp). false: the map frame, as init levelled it. The
+  /// scan_rate baseline publishes in the map frame either way, as FAST-LIO does.
   bool level_output = true;
   /// IMU-only for longer than this: output flagged `invalid` (kept continuous, but untrusted;
   /// PX4 gets NaN). 2 s covers the paper's 1.5 s dropout; the simulated dead reckoning drifts at

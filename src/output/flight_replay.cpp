@@ -38,7 +38,9 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   rec_options.frames.odom = cfg.publish.odom_frame;
   rec_options.frames.body = cfg.publish.body_frame;
   rec_options.record_clouds = options.record_clouds;
-  rec_options.level_clouds = cfg.flight.level_output;
+  // The baseline (FAST-LIO) publishes in the map frame; the flight-ready outputs level it.
+  rec_options.level_clouds =
+      cfg.flight.level_output && cfg.publish.mode == io::PublishMode::kImuRate;
   rec_options.wall_times = options.realtime;
   // One output per IMU sample at most (without an index count, assume up to 400 Hz), capped so a
   // damaged index cannot ask for more than ~230 MB up front (22 min at 200 Hz).

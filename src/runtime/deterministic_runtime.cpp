@@ -70,7 +70,7 @@ void DeterministicRuntime::on_scan(const pipeline::ScanOutput& scan) {
             ready_ns, make_anchor(scan, pipeline_->estimator().accel_normaliser(), 0)});
       }
     } else {
-      publish(baseline_output(scan, params_.flight.level_output));
+      publish(baseline_output(scan));
     }
   }
   sink_.on_scan(scan);

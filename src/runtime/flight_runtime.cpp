@@ -268,7 +268,7 @@ void FlightRuntime::on_scan(const pipeline::ScanOutput& scan) {
         if (params_.imu_thread.spin_window_ns <= 0) imu_queue_.wake();
       }
     } else {
-      const flight::FlightOutput out = baseline_output(scan, params_.flight.level_output);
+      const flight::FlightOutput out = baseline_output(scan);
       sink_.on_odometry(out, 0);
       const int64_t now = wall_now_ns();
       if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);

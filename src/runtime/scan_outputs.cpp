@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 
 #include "core/so3.hpp"
-#include "flight/level_frame.hpp"
 
 namespace frlio::runtime {
 
@@ -25,23 +24,19 @@ AnchorMessage make_anchor(const pipeline::ScanOutput& scan, const core::AccelNor
                        scan.result.status == core::ScanStatus::kDegraded};
 }
 
-flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan, bool level) {
+flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan) {
   const core::NavState& x = scan.result.state;
   flight::FlightOutput out;
   out.t_ns = x.t_ns;
-  const Eigen::Matrix3d W = level ? flight::level_rotation(x.g_w) : Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d R = core::so3::normalise(x.R_w_i);
-  const Eigen::Matrix3d WR = W * R;
-  out.p_w_i = out.p_w_i_raw = W * x.p_w_i;
-  out.q_w_i = out.q_w_i_raw = Eigen::Quaterniond(WR).normalized();
-  out.v_w_raw = W * x.v_w;  // kept for analysis; the published twist stays zero as in FAST-LIO
+  out.p_w_i = out.p_w_i_raw = x.p_w_i;
+  out.q_w_i = out.q_w_i_raw = Eigen::Quaterniond(R).normalized();
+  out.v_w_raw = x.v_w;  // kept for analysis; the published twist stays zero as in FAST-LIO
   const core::StateMatrix& P = scan.result.covariance;
-  out.pose_covariance.block<3, 3>(0, 0) =
-      W * P.block<3, 3>(core::kIdxP, core::kIdxP) * W.transpose();
+  out.pose_covariance.block<3, 3>(0, 0) = P.block<3, 3>(core::kIdxP, core::kIdxP);
   out.pose_covariance.block<3, 3>(3, 3) =
-      WR * P.block<3, 3>(core::kIdxR, core::kIdxR) * WR.transpose();
-  out.pose_covariance.block<3, 3>(0, 3) =
-      W * P.block<3, 3>(core::kIdxP, core::kIdxR) * WR.transpose();
+      R * P.block<3, 3>(core::kIdxR, core::kIdxR) * R.transpose();
+  out.pose_covariance.block<3, 3>(0, 3) = P.block<3, 3>(core::kIdxP, core::kIdxR) * R.transpose();
   out.pose_covariance.block<3, 3>(3, 0) = out.pose_covariance.block<3, 3>(0, 3).transpose();
   if (scan.result.status == core::ScanStatus::kDegraded) {
     out.health = flight::Health::kDegraded;

@@ -27,8 +27,7 @@ namespace frlio::runtime {
                                         int64_t ready_wall_ns);
 
 /// FAST-LIO behaviour: pose at scan end, covariance of THIS scan's posterior, twist left zero.
-/// Health: degraded / imu_only (a prediction, see scan_is_correction) / corrected. With
-/// `level`, in the gravity-aligned frame (flight/level_frame.hpp), as the IMU-rate outputs.
-[[nodiscard]] flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan, bool level);
+/// Health: degraded / imu_only (a prediction, see scan_is_correction) / corrected.
+[[nodiscard]] flight::FlightOutput baseline_output(const pipeline::ScanOutput& scan);
 
 }  // namespace frlio::runtime

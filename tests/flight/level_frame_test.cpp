@@ -29,7 +29,9 @@ TEST(LevelRotation, TakesGravityToMinusZAboutAHorizontalAxis) {
       // level vehicle's heading is kept.
       const Eigen::Vector3d w = core::so3::log(W);
       EXPECT_NEAR(w.norm(), std::acos(-g.normalized().z()), 1e-9);
-      if (w.norm() > 1e-9) EXPECT_NEAR(w.normalized().z(), 0.0, 1e-9);
+      if (w.norm() > 1e-9) {
+        EXPECT_NEAR(w.normalized().z(), 0.0, 1e-9);
+      }
     }
   }
 }
