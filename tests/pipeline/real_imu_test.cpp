@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -121,6 +122,14 @@ std::vector<Eigen::Vector3d> differences(const Windows& w) {
   return d;
 }
 
+// 1 s windows (no gap over 50 ms) integrated with one constant gyro bias fitted over the whole
+// recording, as static init or the filter would estimate it.
+std::pair<Eigen::Vector3d, Windows> windows_with_fitted_bias(const RealImu& imu) {
+  const Eigen::Vector3d b_g =
+      fitted_bias(integrate_windows(imu, 1.0, 0.05, Eigen::Vector3d::Zero()), 1.0);
+  return {b_g, integrate_windows(imu, 1.0, 0.05, b_g)};
+}
+
 std::string real(const std::string& rel) {
   return std::string(FRLIO_SHARED_DATA_DIR) + "/" + rel;
 }
@@ -129,17 +138,18 @@ std::string real(const std::string& rel) {
   if (!io::rosbag2::Ros1Reader::available()) GTEST_SKIP() << "built without ROS 1"; \
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << (path)
 
+// Skips unless the bag can be read, then reads `topic` into `var`.
+#define READ_REAL_IMU(var, rel, topic)      \
+  const std::string var##_path = real(rel); \
+  REQUIRE_REAL_BAG(var##_path);             \
+  const RealImu var = read_imu(var##_path, topic)
+
 TEST(RealImu, XsensGyroIntegrationFollowsTheSensorsOrientation) {
-  const std::string path = real("robot_localization/test1_xsens_stereo_2014.bag");
-  REQUIRE_REAL_BAG(path);
-  const RealImu imu = read_imu(path, "/xsens/imu_data");
+  READ_REAL_IMU(imu, "robot_localization/test1_xsens_stereo_2014.bag", "/xsens/imu_data");
   ASSERT_GT(imu.samples.size(), 10000u);
-  // The raw rates carry a turn-on bias (here ~0.05 rad/s in z) that the Xsens filter removes:
-  // one constant, fitted over the recording, as static init or the filter would estimate it.
-  const Eigen::Vector3d b_g =
-      fitted_bias(integrate_windows(imu, 1.0, 0.05, Eigen::Vector3d::Zero()), 1.0);
+  // The raw rates carry a turn-on bias (here ~0.05 rad/s in z) that the Xsens filter removes.
+  const auto [b_g, w] = windows_with_fitted_bias(imu);
   EXPECT_LT(b_g.norm(), 0.1);  // a MEMS gyro's bias, not a unit or axis mistake
-  const Windows w = integrate_windows(imu, 1.0, 0.05, b_g);
   ASSERT_GT(w.reference_rad.size(), 100u);
   const double rotation = median_abs(w.reference_rad, -1);
   const double error = median_abs(differences(w), -1);
@@ -153,14 +163,10 @@ TEST(RealImu, XsensGyroIntegrationFollowsTheSensorsOrientation) {
 }
 
 TEST(RealImu, ArdroneGyroIntegrationFollowsTheSensorsHeadingInFlight) {
-  const std::string path = real("robot_localization/test3_ardrone_2014-10-02.bag");
-  REQUIRE_REAL_BAG(path);
-  const RealImu imu = read_imu(path, "/ardrone/imu");
+  READ_REAL_IMU(imu, "robot_localization/test3_ardrone_2014-10-02.bag", "/ardrone/imu");
   ASSERT_GT(imu.samples.size(), 20000u);
-  const Eigen::Vector3d b_g =
-      fitted_bias(integrate_windows(imu, 1.0, 0.05, Eigen::Vector3d::Zero()), 1.0);
+  const auto [b_g, w] = windows_with_fitted_bias(imu);
   EXPECT_LT(b_g.norm(), 0.1);
-  const Windows w = integrate_windows(imu, 1.0, 0.05, b_g);
   ASSERT_GT(w.reference_rad.size(), 80u);
   const std::vector<Eigen::Vector3d> d = differences(w);
   std::printf(
