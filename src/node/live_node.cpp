@@ -92,8 +92,7 @@ LiveNode::LiveNode(dds::Participant& participant, const io::FrlioConfig& config,
   sink_options.frames = {config.publish.odom_frame, config.publish.body_frame};
   sink_options.publish_path = sink_options.publish_path && config.publish.path_en;
   sink_options.publish_cloud = sink_options.publish_cloud && config.publish.scan_publish_en;
-  sink_options.level_clouds =
-      config.flight.level_output && config.publish.mode == io::PublishMode::kImuRate;
+  sink_options.level_clouds = output::levels_outputs(config);
   sink_ = std::make_unique<DdsOutputSink>(participant, sink_options, options.observer);
 
   runtime::RuntimeParams params = output::runtime_params(config);

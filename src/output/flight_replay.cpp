@@ -22,9 +22,15 @@ runtime::RuntimeParams runtime_params(const io::FrlioConfig& config) {
                                                              : runtime::OutputMode::kImuRate;
   p.path_rate_hz = config.publish.path_rate_hz;
   p.flight = config.flight;  // the config section is the flight layer's own struct
+  p.flight.level_output = levels_outputs(config);
   p.flight.gyr_cov = config.estimator.imu_noise.gyr_cov;
   p.flight.acc_cov = config.estimator.imu_noise.acc_cov;
   return p;
+}
+
+bool levels_outputs(const io::FrlioConfig& config) {
+  return config.flight.level_output && config.estimator.init.gravity_align &&
+         config.publish.mode == io::PublishMode::kImuRate;
 }
 
 runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
@@ -38,9 +44,7 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
   rec_options.frames.odom = cfg.publish.odom_frame;
   rec_options.frames.body = cfg.publish.body_frame;
   rec_options.record_clouds = options.record_clouds;
-  // The baseline (FAST-LIO) publishes in the map frame; the flight-ready outputs level it.
-  rec_options.level_clouds =
-      cfg.flight.level_output && cfg.publish.mode == io::PublishMode::kImuRate;
+  rec_options.level_clouds = levels_outputs(cfg);
   rec_options.wall_times = options.realtime;
   // One output per IMU sample at most (without an index count, assume up to 400 Hz), capped so a
   // damaged index cannot ask for more than ~230 MB up front (22 min at 200 Hz).

@@ -42,6 +42,12 @@ struct FlightReplayOptions {
 /// The runtime parameters a configuration asks for (publish.mode, flight.*, publish.path_rate_hz).
 [[nodiscard]] runtime::RuntimeParams runtime_params(const io::FrlioConfig& config);
 
+/// Whether the outputs (odometry and clouds) are levelled by the estimated gravity:
+/// flight.level_output, in imu_rate mode (the scan_rate baseline is FAST-LIO's map frame), with a
+/// gravity-aligned init (init.gravity_align false asks for FAST-LIO's frame, the IMU's first
+/// attitude, and gets it).
+[[nodiscard]] bool levels_outputs(const io::FrlioConfig& config);
+
 /// Runs the replay and writes odometry.tum/.csv, scans.tum, bag/, run_report.{md,json} and
 /// config.yaml into out_dir. Throws io::BagError / std::runtime_error naming the problem.
 runtime::RunReport run_flight_replay(const FlightReplayOptions& options);
