@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include "flight/level_frame.hpp"
 #include "io/bag/bag_reader.hpp"
 #include "io/codec/cdr.hpp"
+#include "io/codec/point_cloud2_access.hpp"
 #include "io/files/csv.hpp"
 #include "io/files/tum.hpp"
+#include "pipeline/lio_pipeline.hpp"
 
 namespace frlio::output {
 namespace {
@@ -88,6 +91,52 @@ TEST(RecordingSink, WritesFilesAndABagThatReadsBack) {
   EXPECT_EQ(counts["/tf"], 100);
   EXPECT_EQ(counts["/path"], 5);
   EXPECT_EQ(reader->message_definition("nav_msgs/msg/Odometry").empty(), false);
+}
+
+// The registered cloud of a scan, recorded and read back from the bag, in the frame asked for.
+std::vector<Eigen::Vector3f> recorded_cloud(bool level, const Eigen::Vector3d& g_w,
+                                            const std::vector<Eigen::Vector3f>& points_w) {
+  const std::string dir = ::testing::TempDir() + "/frlio_recording_sink_cloud";
+  std::filesystem::remove_all(dir);
+  RecordingOptions options;
+  options.level_clouds = level;
+  RecordingSink sink(options);
+  pipeline::ScanOutput scan;
+  scan.result.status = core::ScanStatus::kOk;
+  scan.result.state.t_ns = 2'000'000'000;
+  scan.result.state.g_w = g_w;
+  scan.result.registered_points_w = points_w;
+  sink.on_odometry(output_at(0), 0);
+  sink.on_scan(scan);
+  sink.write(dir);
+  auto reader = io::open_bag(dir + "/bag");
+  io::BagMessageView view;
+  std::vector<Eigen::Vector3f> out;
+  while (reader->next(view)) {
+    if (view.topic->name != "/cloud_registered") continue;
+    io::msg::PointCloud2 cloud;
+    EXPECT_TRUE(io::codec::decode_cdr(view.data, cloud).ok());
+    const io::codec::PointCloud2View v(cloud);
+    EXPECT_TRUE(v.ok());
+    for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v.x(i), v.y(i), v.z(i));
+  }
+  return out;
+}
+
+TEST(RecordingSink, CloudsFollowTheOdometrysLevelledFrame) {
+  const Eigen::Vector3d g =
+      Eigen::AngleAxisd(0.02, Eigen::Vector3d(1, 0, 0)) * Eigen::Vector3d(0, 0, -9.81);
+  const std::vector<Eigen::Vector3f> points = {{5, 0, 0}, {0, 5, 1}, {-2, 3, -1}};
+  const Eigen::Matrix3f W = flight::level_rotation(g).cast<float>();
+  const std::vector<Eigen::Vector3f> levelled = recorded_cloud(true, g, points);
+  const std::vector<Eigen::Vector3f> map = recorded_cloud(false, g, points);
+  ASSERT_EQ(levelled.size(), points.size());
+  ASSERT_EQ(map.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_NEAR((map[i] - points[i]).norm(), 0.0f, 1e-6f);
+    EXPECT_NEAR((levelled[i] - W * points[i]).norm(), 0.0f, 1e-5f);
+  }
+  EXPECT_GT((levelled[1] - points[1]).norm(), 0.05f);  // 20 mrad at 5 m
 }
 
 }  // namespace
