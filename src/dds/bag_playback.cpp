@@ -57,7 +57,8 @@ PlayReport play_bag(Participant& participant, io::BagReader& bag, const PlayOpti
   if (played.empty()) return report;
 
   if (options.wait_for_subscribers.count() > 0) {
-    // Any played topic matching is enough; report the first topic's failure otherwise.
+    // The first match starts the grace for the other played topics; with none, report the
+    // first topic's failure.
     const auto deadline = std::chrono::steady_clock::now() + options.wait_for_subscribers;
     auto count_matched = [&played] {
       std::size_t n = 0;

@@ -17,16 +17,17 @@ std::string seconds(int64_t t_ns) {
   return buffer;
 }
 
-AlignmentInfo compute_alignment(const Association& a, const EvalConfig& config,
+// `mode` rather than config.align: the onset report also computes the whole-flight reference.
+AlignmentInfo compute_alignment(const Association& a, const EvalConfig& config, AlignMode mode,
                                 const MotionOnset& onset, std::vector<std::string>& warnings) {
   AlignmentInfo info;
-  info.mode = config.align;
-  if (config.align == AlignMode::kNone || a.est.empty()) {
+  info.mode = mode;
+  if (mode == AlignMode::kNone || a.est.empty()) {
     info.transform.well_conditioned = true;
     return info;
   }
   info.window = {a.est.front().t_ns, a.est.back().t_ns};
-  if (config.align == AlignMode::kOnsetWindow) {
+  if (mode == AlignMode::kOnsetWindow) {
     if (onset.found) {
       info.window.start_ns = onset.t_ns;
     } else {
@@ -43,7 +44,7 @@ AlignmentInfo compute_alignment(const Association& a, const EvalConfig& config,
     dst.push_back(a.gt[k].p_w_b);
   }
   info.transform = align_rigid(src, dst);
-  if (config.align == AlignMode::kOnsetWindow && info.transform.well_conditioned &&
+  if (mode == AlignMode::kOnsetWindow && info.transform.well_conditioned &&
       info.transform.dst_spread_m(1) < kMinAlignmentSpread_m) {
     char spread[96];
     std::snprintf(spread, sizeof(spread), "%.3f m RMS across its second principal axis",
@@ -112,20 +113,18 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
     if (a.est.empty()) {
       r.warnings.push_back("no estimate pose overlaps the ground truth in time");
     }
-    r.alignment = compute_alignment(a, config, report.onset, r.warnings);
+    r.alignment = compute_alignment(a, config, config.align, report.onset, r.warnings);
     const Eigen::Matrix3d& R = r.alignment.transform.R;
     const Eigen::Vector3d& tr = r.alignment.transform.t;
     const std::vector<PoseSample> aligned_pairs = transform_poses(a.est, R, tr);
     r.ate = compute_ate(aligned_pairs, a.gt);
     r.tilt_deg = compute_tilt_deg(a.est, a.gt);
-    if (config.align == AlignMode::kOnsetWindow && a.est.size() >= 3) {
-      std::vector<Eigen::Vector3d> src(a.est.size()), dst(a.gt.size());
-      for (size_t k = 0; k < a.est.size(); ++k) {
-        src[k] = a.est[k].p_w_b;
-        dst[k] = a.gt[k].p_w_b;
-      }
-      const RigidAlignment whole = align_rigid(src, dst);
-      if (whole.well_conditioned) {
+    if (config.align == AlignMode::kOnsetWindow) {
+      std::vector<std::string> reference_warnings;  // the reported alignment's say already
+      const RigidAlignment whole =
+          compute_alignment(a, config, AlignMode::kWhole, report.onset, reference_warnings)
+              .transform;
+      if (whole.well_conditioned && whole.count >= 3) {
         r.ate_rmse_whole_alignment_m =
             compute_ate(transform_poses(a.est, whole.R, whole.t), a.gt).translation_m.rmse;
       }
