@@ -46,6 +46,9 @@ mapping:
   # Each point weighs by its residual's variance: its own noise plus the fitted plane's error at
   # it (few, narrow or far neighbours: more). Poor fits on posts and small faces count less.
   plane_uncertainty: true
+  # ... and the neighbours' own scatter about their fitted plane: an edge, post or small box fitted
+  # as a plane is a model error of that size. 50 arena flights: RPE(1 s) 1.11 -> 0.92 cm.
+  plane_fit_variance: true
   # Point budget per scan: over it, points where the remembered surfaces face the weakest
   # direction (or nothing is known yet) stay and the surplus is thinned evenly. ~3 000 points per
   # arena scan -> 1 200: ~2.5x less k-NN, accuracy unchanged (docs/RESULTS.md); bounds a large hall.

@@ -98,6 +98,10 @@ struct EstimatorParams {
   /// offset variance at the point, plane_offset_variance_ratio). false: every point weighs the
   /// same (FAST-LIO). Poorly determined fits (few, narrow or far neighbours) then count less.
   bool plane_uncertainty = false;
+  /// Add the neighbours' scatter about the fitted plane (Plane::fit_variance_m2) to each
+  /// residual's variance. false: FAST-LIO. Neighbourhoods that are no plane (edges, posts, small
+  /// boxes) then count as the model error they carry; docs/estimator.md §Plane uncertainty.
+  bool plane_fit_variance = false;
   double convergence_eps = 0.001;           ///< per-component increment bound
   double time_offset_lidar_to_imu_s = 0.0;  ///< common.time_offset_lidar_to_imu
   InitialCovarianceParams initial_cov;

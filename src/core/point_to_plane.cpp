@@ -1,6 +1,7 @@
 // Plane fit, point-to-plane residual and Jacobian (right perturbations; docs/estimator.md §Update).
 #include "core/point_to_plane.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -38,6 +39,7 @@ bool fit_plane(std::span<const Eigen::Vector3f> points, double threshold_m, Plan
   out.e2 = es.eigenvectors().col(2);
   out.inv_scatter1 = 1.0 / es.eigenvalues()(1);  // > kMinSpread2 * k, checked above
   out.inv_scatter2 = 1.0 / es.eigenvalues()(2);
+  out.fit_variance_m2 = k > 3 ? std::max(es.eigenvalues()(0), 0.0) / double(k - 3) : 0.0;
   out.k = static_cast<int>(k);
   return true;
 }

@@ -21,6 +21,10 @@ struct Plane {
   Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();
   double inv_scatter1 = 0.0;
   double inv_scatter2 = 0.0;
+  /// The neighbours' own variance about the fitted plane, λ_min / (k − 3) (unbiased: the fit
+  /// takes 3 degrees of freedom). Sensor noise on a real plane; more where the neighbourhood is
+  /// not one (an edge, a post, a small box), whose residuals are then model error of that size.
+  double fit_variance_m2 = 0.0;
   int k = 0;
 };
 

@@ -200,9 +200,14 @@ RegistrationOutcome register_scan(const EstimatorParams& params, const map::IkdT
       Eigen::Matrix<double, kMeasDim, 1> h =
           point_to_plane_jacobian(x, p_l, ws.planes[i].n, with_extrinsic);
       double r_w = r;
-      if (params.plane_uncertainty) {
-        // Whitened to the common variance laser_point_cov: scale h and r by 1/sqrt(1 + ratio).
-        const double s = 1.0 / std::sqrt(1.0 + plane_offset_variance_ratio(ws.planes[i], p_w));
+      if (params.plane_uncertainty || params.plane_fit_variance) {
+        // Whitened to the common variance laser_point_cov: scale h and r by 1/sqrt(variance
+        // ratio), the ratio being 1 (the point) + the fit's offset error + the fit's scatter.
+        double ratio = 1.0;
+        if (params.plane_uncertainty) ratio += plane_offset_variance_ratio(ws.planes[i], p_w);
+        if (params.plane_fit_variance)
+          ratio += ws.planes[i].fit_variance_m2 / params.laser_point_cov;
+        const double s = 1.0 / std::sqrt(ratio);
         h *= s;
         r_w *= s;
       }

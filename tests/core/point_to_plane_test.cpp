@@ -122,5 +122,37 @@ TEST(PlaneFit, OffsetVarianceRatioMatchesMonteCarlo) {
   EXPECT_NEAR(plane_offset_variance_ratio(pl, pl.c), 1.0 / 8.0, 1e-12);
 }
 
+// The neighbours' variance about their fitted plane: λ_min / (k − 3) is unbiased for noise σ along
+// the normal (the fit takes 3 degrees of freedom), zero on an exact plane, and large where the
+// "plane" is an edge between two faces.
+TEST(PlaneFit, FitVarianceEstimatesTheNeighboursNoise) {
+  const Eigen::Vector3d n = Eigen::Vector3d(-0.4, 0.1, 1.0).normalized();
+  const double sigma = 0.02;
+  double sum = 0.0;
+  const int trials = 4000;
+  for (int t = 0; t < trials; ++t) {
+    Plane pl;
+    ASSERT_TRUE(fit_plane(plane_points(n, 0.3, 8, 100 + t, sigma), 0.2, pl));
+    sum += pl.fit_variance_m2;
+  }
+  EXPECT_NEAR(sum / trials / (sigma * sigma), 1.0, 0.03);
+
+  Plane exact;
+  ASSERT_TRUE(fit_plane(plane_points(n, 0.3, 8, 5), 0.1, exact));
+  EXPECT_LT(exact.fit_variance_m2, 1e-12);
+
+  // A roof edge: four points on each of two faces meeting at 90° along the y axis.
+  std::vector<Eigen::Vector3f> edge;
+  for (float y : {-0.1f, 0.1f}) {
+    for (float s : {0.05f, 0.1f}) {
+      edge.emplace_back(-s, y, -s);
+      edge.emplace_back(s, y, -s);
+    }
+  }
+  Plane roof;
+  ASSERT_TRUE(fit_plane(edge, 0.1, roof));
+  EXPECT_GT(std::sqrt(roof.fit_variance_m2), 0.03);  // no plane: cm of model error
+}
+
 }  // namespace
 }  // namespace frlio::core

@@ -1,6 +1,7 @@
 // The iterated update on the synthetic room: a known pose offset is recovered; no map gives no
 // update; a floor-only scene reports its degenerate directions.
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -99,6 +100,73 @@ TEST(Registration, FloorOnlySceneIsDegenerateInPlane) {
   EXPECT_LT(r.min_eig_position, 1e-6);
   EXPECT_LT(r.min_eig_rotation, 1e-6);
   EXPECT_NEAR(x.p_w_i.z(), 1.5, 1e-3);
+}
+
+// With plane_fit_variance each residual's variance grows by its neighbours' scatter about their
+// plane. A room mapped with σ = 2 cm of noise along each wall's normal, registered by a noise-free
+// scan at the true pose: every fused point's weight is 1 / (1 + scatter / laser_point_cov), so the
+// position information (unit normals) falls to the mean weight. The scatter is somewhat below σ²
+// (k-NN picks the neighbours nearest the query, so nearest its plane); a noise-free map keeps
+// nearly all its information (only the fits across the room's edges lose some).
+TEST(Registration, FitVarianceWeighsNoisyNeighbourhoodsLess) {
+  const double sigma = 0.02;
+  const auto room = [](double noise, uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> N(0.0, 1.0);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Eigen::Vector3f> pts;
+    const Eigen::Vector3d half(4.0, 4.0, 2.0);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double side : {-1.0, 1.0}) {
+        for (int i = 0; i < 3000; ++i) {
+          Eigen::Vector3d p(half.x() * u(rng), half.y() * u(rng), half.z() * u(rng));
+          p(axis) = side * half(axis) + noise * N(rng);
+          pts.push_back(p.cast<float>());
+        }
+      }
+    }
+    return pts;
+  };
+  const std::vector<Eigen::Vector3f> scan = room(0.0, 2);  // body frame = world frame
+  struct Result {
+    double information = 0.0;  // trace of the posterior's inverse position block
+    double mean_weight = 0.0;  // over fused points, from their fits
+    double mean_scatter = 0.0;
+  };
+  const auto run = [&](const std::vector<Eigen::Vector3f>& map_w, bool fit_variance) {
+    map::IkdTree tree;
+    tree.build(map_w);
+    EstimatorParams params;
+    params.plane_fit_variance = fit_variance;
+    NavState x;
+    x.R_i_l.setIdentity();
+    x.t_i_l.setZero();
+    StateMatrix P = initial_covariance(params.initial_cov);
+    RegistrationWorkspace ws;
+    EXPECT_TRUE(register_scan(params, tree, scan, x, P, ws).updated);
+    EXPECT_LT(x.p_w_i.norm(), 5e-3);
+    Result r;
+    r.information = P.block<3, 3>(kIdxP, kIdxP).inverse().trace();
+    int fused = 0;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (ws.selected[i] == 0) continue;
+      ++fused;
+      r.mean_weight += 1.0 / (1.0 + ws.planes[i].fit_variance_m2 / params.laser_point_cov);
+      r.mean_scatter += ws.planes[i].fit_variance_m2;
+    }
+    r.mean_weight /= fused;
+    r.mean_scatter /= fused;
+    return r;
+  };
+  const std::vector<Eigen::Vector3f> noisy = room(sigma, 1);
+  const Result off = run(noisy, false);
+  const Result on = run(noisy, true);
+  EXPECT_GT(on.mean_scatter, 0.6 * sigma * sigma);
+  EXPECT_LT(on.mean_scatter, 1.0 * sigma * sigma);
+  EXPECT_NEAR(on.information / off.information, on.mean_weight, 0.01);
+  EXPECT_LT(on.information / off.information, 0.85);
+  const std::vector<Eigen::Vector3f> exact = room(0.0, 1);
+  EXPECT_GT(run(exact, true).information / run(exact, false).information, 0.97);
 }
 
 }  // namespace

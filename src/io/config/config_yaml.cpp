@@ -263,6 +263,7 @@ void read_mapping(SectionReader r, FrlioConfig& c) {
   r.get("max_neighbor_sq_dist", e.max_neighbor_sq_dist_m2);
   r.get("plane_threshold", e.plane_threshold_m);
   r.get("plane_uncertainty", e.plane_uncertainty);
+  r.get("plane_fit_variance", e.plane_fit_variance);
   r.get("convergence_eps", e.convergence_eps);
   r.get("residual_gate_factor", e.residual_gate_factor);
   r.get("init_insert_time", e.init_insert_time_s);
@@ -559,6 +560,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("max_neighbor_sq_dist", number(e.max_neighbor_sq_dist_m2), "m^2");
   w.kv("plane_threshold", number(e.plane_threshold_m), "m");
   w.kv("plane_uncertainty", boolean(e.plane_uncertainty));
+  w.kv("plane_fit_variance", boolean(e.plane_fit_variance));
   w.kv("convergence_eps", number(e.convergence_eps));
   w.kv("residual_gate_factor", number(e.residual_gate_factor));
   w.kv("init_insert_time", number(e.init_insert_time_s), "s");
