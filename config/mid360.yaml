@@ -77,6 +77,14 @@ init:
   motion_block_s: 0.1              # spread of 0.1 s means: rotor vibration averages out
   gravity_align: true              # z up, as PX4 expects
   acc_unit: auto                   # auto | g | m/s2 (Livox sends g)
+  # Standstill hold: until the IMU first shows motion, fuse zero velocity at every scan, so the
+  # weakly observed z does not wander while the drone waits to take off (arena: 2-4 cm, which the
+  # onset-aligned ATE then carries through the flight). One-way: it never returns in flight.
+  standstill_hold: true
+  standstill_velocity_sigma_m_s: 0.01
+  standstill_max_gyro_change_rad_s: 0.01   # vs init's mean: a multirotor turns to accelerate
+  standstill_max_acc_change_m_s2: 0.3      # vs init's mean: thrust change (take-off)
+  standstill_max_displacement_m: 0.05      # the LiDAR saw motion the IMU test missed
 
 initial_cov:
   # What the filter knows when init ends (FAST-LIO: 1 for both). The world frame is defined at the

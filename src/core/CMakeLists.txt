@@ -17,5 +17,6 @@ frlio_add_library(frlio_core
     scan_registration.cpp
     surface_memory.cpp
     point_budget.cpp
+    standstill.cpp
     estimator.cpp
   PUBLIC_DEPS Eigen3::Eigen frlio_map)

@@ -14,6 +14,7 @@
 #include "core/point_budget.hpp"
 #include "core/scan_registration.hpp"
 #include "core/scan_trajectory.hpp"
+#include "core/standstill.hpp"
 #include "core/surface_memory.hpp"
 #include "core/voxel_filter.hpp"
 #include "map/ikd_tree.hpp"
@@ -128,6 +129,11 @@ struct Estimator::Impl {
   bool have_last_imu = false;
   int64_t last_imu_t_ns = 0;
   EstimatorCounters counters;
+  StandstillLatch standstill{params.init.standstill};
+  // The mean IMU input of the interval the last propagation covered (the standstill test).
+  Eigen::Vector3d interval_acc_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d interval_gyro_sum = Eigen::Vector3d::Zero();
+  int interval_inputs = 0;
 
   // Per-scan buffers, reused (allocation-free once warm).
   ScanTrajectory trajectory;
@@ -205,6 +211,7 @@ void Estimator::Impl::try_init(const LidarScan& scan, ScanResult& out) {
   initialised = true;
   normaliser = r.normaliser;
   x = r.state;
+  standstill.arm(normaliser.to_m_s2(r.stats.mean_acc_raw), r.stats.mean_gyro_rad_s, x.p_w_i);
   P = initial_covariance(params.initial_cov);
   imu.erase(imu.begin(), imu.begin() + static_cast<std::ptrdiff_t>(n - 1));  // keep the head
   out.status = ScanStatus::kInitialised;
@@ -212,6 +219,9 @@ void Estimator::Impl::try_init(const LidarScan& scan, ScanResult& out) {
 
 bool Estimator::Impl::propagate_to(int64_t end_ns, bool& gap) {
   trajectory.clear();
+  interval_acc_sum.setZero();
+  interval_gyro_sum.setZero();
+  interval_inputs = 0;
   const int64_t max_gap_ns = static_cast<int64_t>(std::llround(params.max_imu_gap_s * 1e9));
   // First sample after the state time.
   auto it = std::upper_bound(imu.begin(), imu.end(), x.t_ns,
@@ -224,6 +234,9 @@ bool Estimator::Impl::propagate_to(int64_t end_ns, bool& gap) {
     const ImuSample& a = prev != nullptr ? *prev : *it;
     if (it->t_ns - (prev != nullptr ? prev->t_ns : x.t_ns) > max_gap_ns) gap = true;
     u_last = midpoint_input(a, *it, normaliser);
+    interval_acc_sum += u_last.acc_m_s2;
+    interval_gyro_sum += u_last.gyro_rad_s;
+    ++interval_inputs;
     have_input = true;
     trajectory.push(x, u_last);
     propagate_with_covariance(x, P, u_last, 1e-9 * double(it->t_ns - x.t_ns), params.imu_noise);
@@ -351,6 +364,7 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
   out.input_points = out.downsampled_points = out.effective_points = out.iterations = 0;
   out.registration_points = 0;
   out.converged = false;
+  out.standstill = false;
   out.min_eig_position = out.min_eig_rotation = out.weak_axis_information = 0.0;
   out.weak_axis_facing_points = 0;
   out.weak_axis_position.setZero();
@@ -377,6 +391,12 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
     out.status = ScanStatus::kImuGap;
     finish();
     return;
+  }
+  if (gap) {
+    standstill.observe_gap();
+  } else if (interval_inputs > 0) {
+    standstill.observe_interval(interval_acc_sum / interval_inputs,
+                                interval_gyro_sum / interval_inputs);
   }
   const Stamp t_prop = Stamp::now();
   add_stage(out, &ScanTimings::propagate_us, t_start, t_prop);
@@ -413,10 +433,15 @@ void Estimator::Impl::process(const LidarScan& scan, ScanResult& out) {
       for (const Eigen::AlignedBox3f& box : lm.boxes_to_delete) tree.delete_box(box);
     }
     choose_points(scan.end_ns, out);
+    if (standstill.holding()) {
+      fuse_zero_velocity(x, P, params.init.standstill.velocity_sigma_m_s);
+      out.standstill = true;
+    }
     const Stamp t1 = Stamp::now();
     update(out);
     const Stamp t2 = Stamp::now();
     // FAST-LIO inserts even without effective points (else an unmapped region never heals).
+    standstill.observe_position(x.p_w_i);
     insert_into_map(scan.end_ns);
     remember_surfaces();
     const Stamp t3 = Stamp::now();

@@ -59,6 +59,7 @@ struct ScanResult {
   int effective_points = 0;     ///< points with an accepted plane in the last pass
   int iterations = 0;           ///< IESKF passes run
   bool converged = false;       ///< stopped on the convergence test (not on the pass limit)
+  bool standstill = false;      ///< the standstill hold's zero velocity was fused (standstill.hpp)
   /// Smallest eigenvalue of the position / rotation 3×3 blocks of HᵀH (unweighted; m⁰ and m²),
   /// HᵀH accumulated over the effective points of the last pass. Small = degenerate direction.
   double min_eig_position = 0;

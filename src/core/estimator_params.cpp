@@ -38,6 +38,15 @@ std::string EstimatorParams::validate() const {
     return "init.motion_block_s: must be > 0 and at most init.duration_s";
   if (!finite_positive(init.max_gyro_bias_rad_s)) return "init.max_gyro_bias_rad_s: must be > 0";
   if (!finite_positive(init.gravity_m_s2)) return "init.gravity_m_s2: must be > 0";
+  const StandstillParams& hold = init.standstill;
+  if (!finite_positive(hold.velocity_sigma_m_s))
+    return "init.standstill_velocity_sigma_m_s: must be > 0";
+  if (!finite_positive(hold.max_gyro_change_rad_s))
+    return "init.standstill_max_gyro_change_rad_s: must be > 0";
+  if (!finite_positive(hold.max_acc_change_m_s2))
+    return "init.standstill_max_acc_change_m_s2: must be > 0";
+  if (!finite_positive(hold.max_displacement_m))
+    return "init.standstill_max_displacement_m: must be > 0";
   if (max_iteration < 0 || max_iteration > 100) return "mapping.max_iteration: must be in [0, 100]";
   if (!finite_positive(filter_size_surf_m)) return "mapping.filter_size_surf: must be > 0";
   if (!finite_positive(filter_size_map_m)) return "mapping.filter_size_map: must be > 0";

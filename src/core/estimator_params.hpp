@@ -38,6 +38,15 @@ struct ExtrinsicParams {
   bool estimate_online = false;                         ///< mapping.extrinsic_est_en
 };
 
+/// The hold between init and the first motion (init.standstill_*, ours; core/standstill.hpp).
+struct StandstillParams {
+  bool enabled = false;                 ///< false: no hold (FAST-LIO)
+  double velocity_sigma_m_s = 0.01;     ///< σ of the zero-velocity measurement, per scan
+  double max_gyro_change_rad_s = 0.01;  ///< |interval mean gyro − init's| above: moving
+  double max_acc_change_m_s2 = 0.3;     ///< |interval mean specific force − init's| above: moving
+  double max_displacement_m = 0.05;     ///< |p − init's p| above: moving
+};
+
 /// Static initialisation (ours: FAST-LIO has no motion check and no levelling).
 struct InitParams {
   double duration_s = 1.0;           ///< static window collected before init
@@ -53,6 +62,7 @@ struct InitParams {
   double gravity_m_s2 = 9.80665;  ///< magnitude the S2 gravity is held at
   /// FAST-LIO's 9.81/|ā| rescale (absorbs acc scale error); false: pure unit factor (1 or g).
   bool rescale_acc_to_gravity = true;
+  StandstillParams standstill;
 };
 
 /// Initial error-state standard deviations (FAST-LIO's init_P, as variances in its code).

@@ -81,7 +81,8 @@ const std::vector<std::string> kCsvColumns = {"t_s",
                                               "b_a_z",
                                               "g_x",
                                               "g_y",
-                                              "g_z"};
+                                              "g_z",
+                                              "standstill"};
 
 }  // namespace
 
@@ -152,7 +153,8 @@ ReplaySummary run_replay(const ReplayOptions& options) {
            r.state.b_a.z(),
            r.state.g_w.x(),
            r.state.g_w.y(),
-           r.state.g_w.z()};
+           r.state.g_w.z(),
+           r.standstill ? 1.0 : 0.0};
     csv.write_row(row);
     total.push_back(total_ms);
     cpu.push_back(o.preprocess_cpu_ms + r.cpu_timings.total_us * 1e-3);

@@ -12,6 +12,7 @@ frlio_add_gtest(frlio_core_tests
     ${_d}/neighbour_reuse_test.cpp
     ${_d}/point_budget_test.cpp
     ${_d}/degeneracy_flag_test.cpp
+    ${_d}/standstill_test.cpp
     ${_d}/estimator_test.cpp
     ${_d}/synthetic.cpp
   LIBS frlio_core frlio_map)

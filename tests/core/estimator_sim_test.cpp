@@ -157,5 +157,63 @@ TEST(EstimatorSim, ArenaFigureEightAccuracyWithVibration) {
   EXPECT_LT(o.ate.max_m, 0.08);
 }
 
+// The standstill hold (init.standstill_*, on in the default config) on the same kind of flight:
+// from init until the vehicle first moves the estimate stays put, and the hold ends within 2.5
+// scans of the true motion onset. Measured on this flight: 14 scans held, the last 0.1 s after
+// the onset, drift 0.8 cm while held; without the hold z rises by 4.2 cm before the vehicle moves
+// (`frlio replay`, the same flight in a bag).
+TEST(EstimatorSim, StandstillHoldEndsAtTheFirstMotion) {
+  sim::FlightConfig fc;
+  fc.scene = "arena";
+  fc.trajectory = "figure8";
+  fc.duration_s = 6.0;
+  fc.seed = 5;
+  fc.lidar_message_rate_hz = 10.0;
+  const sim::SimulatedFlight flight = sim::simulate(fc);
+  const int64_t onset_ns = flight.truth->static_until_ns();
+  const io::FrlioConfig cfg = default_config();
+  ASSERT_TRUE(cfg.estimator.init.standstill.enabled);
+  Estimator e(cfg.estimator);
+  const Preprocessor pre(cfg.preprocess);
+  std::vector<ImuSample> imu = flight.imu;
+  std::sort(imu.begin(), imu.end(),
+            [](const ImuSample& a, const ImuSample& b) { return a.t_ns < b.t_ns; });
+  std::size_t ni = 0;
+  ScanResult r;
+  LidarScan raw, scan;
+  int held = 0;
+  int64_t last_held_ns = 0;
+  double max_speed_held = 0.0, max_drift_held_m = 0.0;
+  bool have_first = false;
+  Eigen::Vector3d p_first = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < flight.lidar.size(); ++k) {
+    raw.start_ns = flight.lidar_windows[k].start_ns;
+    raw.end_ns = flight.lidar_windows[k].end_ns;
+    raw.points = flight.lidar[k].points;
+    (void)pre.process(raw, scan);
+    while (ni < imu.size() && imu[ni].t_ns <= scan.end_ns) e.add_imu(imu[ni++]);
+    if (ni < imu.size()) e.add_imu(imu[ni++]);
+    e.process_scan(scan, r);
+    if (!has_state(r.status)) continue;
+    if (!have_first) {
+      p_first = r.state.p_w_i;
+      have_first = true;
+    }
+    if (!r.standstill) continue;
+    ++held;
+    last_held_ns = r.state.t_ns;
+    max_speed_held = std::max(max_speed_held, r.state.v_w.norm());
+    max_drift_held_m = std::max(max_drift_held_m, (r.state.p_w_i - p_first).norm());
+  }
+  std::printf(
+      "standstill: %d scans held, last %.3f s after the true onset; max speed %.4f m/s, "
+      "max drift %.4f m while held\n",
+      held, 1e-9 * double(last_held_ns - onset_ns), max_speed_held, max_drift_held_m);
+  EXPECT_GE(held, 10);  // init at 1.1 s, motion at about 2.8 s
+  EXPECT_LT(last_held_ns, onset_ns + 250'000'000);
+  EXPECT_LT(max_speed_held, 0.02);
+  EXPECT_LT(max_drift_held_m, 0.015);
+}
+
 }  // namespace
 }  // namespace frlio::core

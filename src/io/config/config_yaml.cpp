@@ -290,6 +290,11 @@ void read_init(SectionReader r, FrlioConfig& c) {
   r.get_enum("acc_unit", i.acc_unit, EnumNames<core::AccelerationUnit>(kAccUnits), false);
   r.get("gravity_m_s2", i.gravity_m_s2);
   r.get("rescale_acc_to_gravity", i.rescale_acc_to_gravity);
+  r.get("standstill_hold", i.standstill.enabled);
+  r.get("standstill_velocity_sigma_m_s", i.standstill.velocity_sigma_m_s);
+  r.get("standstill_max_gyro_change_rad_s", i.standstill.max_gyro_change_rad_s);
+  r.get("standstill_max_acc_change_m_s2", i.standstill.max_acc_change_m_s2);
+  r.get("standstill_max_displacement_m", i.standstill.max_displacement_m);
   r.finish();
 }
 
@@ -583,6 +588,11 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("acc_unit", enum_name(EnumNames<core::AccelerationUnit>(kAccUnits), i.acc_unit));
   w.kv("gravity_m_s2", number(i.gravity_m_s2));
   w.kv("rescale_acc_to_gravity", boolean(i.rescale_acc_to_gravity));
+  w.kv("standstill_hold", boolean(i.standstill.enabled));
+  w.kv("standstill_velocity_sigma_m_s", number(i.standstill.velocity_sigma_m_s));
+  w.kv("standstill_max_gyro_change_rad_s", number(i.standstill.max_gyro_change_rad_s));
+  w.kv("standstill_max_acc_change_m_s2", number(i.standstill.max_acc_change_m_s2));
+  w.kv("standstill_max_displacement_m", number(i.standstill.max_displacement_m));
 
   const core::InitialCovarianceParams& v = e.initial_cov;
   w.section("initial_cov");
