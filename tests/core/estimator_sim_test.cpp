@@ -68,40 +68,29 @@ io::FrlioConfig default_config() {
   return r.config;
 }
 
-struct FlightOutcome {
-  int ok = 0, degraded = 0, other = 0;
-  Ate ate;
-};
-
-// Whole 10 Hz scans (no accumulator) → Preprocessor → Estimator, IMU fed up to each scan end and
-// one sample past it, as Estimator::process_scan asks.
-FlightOutcome run_arena_figure8(bool vibration) {
+sim::SimulatedFlight arena_figure8(double duration_s, uint32_t seed, bool vibration = true) {
   sim::FlightConfig fc;
   fc.imu.vibration = vibration;
   fc.scene = "arena";
   fc.trajectory = "figure8";
-  fc.duration_s = 20.0;
-  fc.seed = 3;
+  fc.duration_s = duration_s;
+  fc.seed = seed;
   fc.lidar_message_rate_hz = 10.0;  // whole scans
-  const sim::SimulatedFlight flight = sim::simulate(fc);
-  EXPECT_FALSE(flight.lidar.empty());
+  return sim::simulate(fc);
+}
 
-  const io::FrlioConfig cfg = default_config();
-  EstimatorParams p = cfg.estimator;
-  // The simulated mount is the datasheet's, as in the config; take it from the truth anyway.
-  p.extrinsic.t_i_l_m = flight.truth->T_i_l().translation();
-  p.extrinsic.R_i_l = flight.truth->T_i_l().rotation();
-  Estimator e(p);
+// Whole 10 Hz scans (no accumulator) → Preprocessor → Estimator, IMU fed up to each scan end and
+// one sample past it, as Estimator::process_scan asks; on_scan sees every result.
+template <class OnScan>
+void run_flight(const sim::SimulatedFlight& flight, const io::FrlioConfig& cfg,
+                const EstimatorParams& params, OnScan on_scan) {
+  Estimator e(params);
   const Preprocessor pre(cfg.preprocess);
-
   std::vector<ImuSample> imu = flight.imu;
   std::sort(imu.begin(), imu.end(),
             [](const ImuSample& a, const ImuSample& b) { return a.t_ns < b.t_ns; });
   std::size_t ni = 0;
-  std::vector<Eigen::Vector3d> est, truth;
-  FlightOutcome o;
   ScanResult r;
-  std::array<int, 16> status_count{};
   LidarScan raw, scan;
   for (std::size_t k = 0; k < flight.lidar.size(); ++k) {
     raw.start_ns = flight.lidar_windows[k].start_ns;
@@ -111,6 +100,28 @@ FlightOutcome run_arena_figure8(bool vibration) {
     while (ni < imu.size() && imu[ni].t_ns <= scan.end_ns) e.add_imu(imu[ni++]);
     if (ni < imu.size()) e.add_imu(imu[ni++]);
     e.process_scan(scan, r);
+    on_scan(r);
+  }
+}
+
+struct FlightOutcome {
+  int ok = 0, degraded = 0, other = 0;
+  Ate ate;
+};
+
+FlightOutcome run_arena_figure8(bool vibration) {
+  const sim::SimulatedFlight flight = arena_figure8(20.0, 3, vibration);
+  EXPECT_FALSE(flight.lidar.empty());
+
+  const io::FrlioConfig cfg = default_config();
+  EstimatorParams p = cfg.estimator;
+  // The simulated mount is the datasheet's, as in the config; take it from the truth anyway.
+  p.extrinsic.t_i_l_m = flight.truth->T_i_l().translation();
+  p.extrinsic.R_i_l = flight.truth->T_i_l().rotation();
+  std::vector<Eigen::Vector3d> est, truth;
+  FlightOutcome o;
+  std::array<int, 16> status_count{};
+  run_flight(flight, cfg, p, [&](const ScanResult& r) {
     ++status_count[static_cast<int>(r.status)];
     if (r.status == ScanStatus::kOk || r.status == ScanStatus::kDegraded) {
       (r.status == ScanStatus::kOk ? o.ok : o.degraded)++;
@@ -120,7 +131,7 @@ FlightOutcome run_arena_figure8(bool vibration) {
                r.status != ScanStatus::kInitialised) {
       ++o.other;
     }
-  }
+  });
   for (int s = 0; s < 11; ++s) {
     if (status_count[s] > 0)
       std::printf("status %s: %d\n", std::string(to_string(ScanStatus(s))).c_str(),
@@ -135,8 +146,9 @@ FlightOutcome run_arena_figure8(bool vibration) {
   return o;
 }
 
-// Measured on this flight (whole-trajectory alignment): 1.78 cm RMSE / 4.8 cm max without
-// vibration, 1.98 cm / 5.4 cm with it (issue target: 2 cm). The bounds (3 cm, 8 cm) leave room for
+// Measured on this flight (whole-trajectory alignment): 0.72 cm RMSE / 1.6 cm max without
+// vibration, 0.88 cm / 2.0 cm with it (session 10; 1.78 / 4.8 and 1.98 / 5.4 when first written;
+// issue target: 2 cm). The bounds (3 cm, 8 cm) leave room for
 // compiler/platform rounding differences, and still catch the 0.5 m-voxel failure (0.3-0.56 m) or
 // a divergence; the accuracy table (scripts/accuracy_table.sh) tracks the last centimetre.
 TEST(EstimatorSim, ArenaFigureEightAccuracyNoVibration) {
@@ -163,48 +175,27 @@ TEST(EstimatorSim, ArenaFigureEightAccuracyWithVibration) {
 // the onset, drift 0.8 cm while held; without the hold z rises by 4.2 cm before the vehicle moves
 // (`frlio replay`, the same flight in a bag).
 TEST(EstimatorSim, StandstillHoldEndsAtTheFirstMotion) {
-  sim::FlightConfig fc;
-  fc.scene = "arena";
-  fc.trajectory = "figure8";
-  fc.duration_s = 6.0;
-  fc.seed = 5;
-  fc.lidar_message_rate_hz = 10.0;
-  const sim::SimulatedFlight flight = sim::simulate(fc);
+  const sim::SimulatedFlight flight = arena_figure8(6.0, 5);
   const int64_t onset_ns = flight.truth->static_until_ns();
   const io::FrlioConfig cfg = default_config();
   ASSERT_TRUE(cfg.estimator.init.standstill.enabled);
-  Estimator e(cfg.estimator);
-  const Preprocessor pre(cfg.preprocess);
-  std::vector<ImuSample> imu = flight.imu;
-  std::sort(imu.begin(), imu.end(),
-            [](const ImuSample& a, const ImuSample& b) { return a.t_ns < b.t_ns; });
-  std::size_t ni = 0;
-  ScanResult r;
-  LidarScan raw, scan;
   int held = 0;
   int64_t last_held_ns = 0;
   double max_speed_held = 0.0, max_drift_held_m = 0.0;
   bool have_first = false;
   Eigen::Vector3d p_first = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < flight.lidar.size(); ++k) {
-    raw.start_ns = flight.lidar_windows[k].start_ns;
-    raw.end_ns = flight.lidar_windows[k].end_ns;
-    raw.points = flight.lidar[k].points;
-    (void)pre.process(raw, scan);
-    while (ni < imu.size() && imu[ni].t_ns <= scan.end_ns) e.add_imu(imu[ni++]);
-    if (ni < imu.size()) e.add_imu(imu[ni++]);
-    e.process_scan(scan, r);
-    if (!has_state(r.status)) continue;
+  run_flight(flight, cfg, cfg.estimator, [&](const ScanResult& r) {
+    if (!has_state(r.status)) return;
     if (!have_first) {
       p_first = r.state.p_w_i;
       have_first = true;
     }
-    if (!r.standstill) continue;
+    if (!r.standstill) return;
     ++held;
     last_held_ns = r.state.t_ns;
     max_speed_held = std::max(max_speed_held, r.state.v_w.norm());
     max_drift_held_m = std::max(max_drift_held_m, (r.state.p_w_i - p_first).norm());
-  }
+  });
   std::printf(
       "standstill: %d scans held, last %.3f s after the true onset; max speed %.4f m/s, "
       "max drift %.4f m while held\n",
