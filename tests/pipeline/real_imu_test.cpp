@@ -8,18 +8,22 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "core/imu_init.hpp"
 #include "core/imu_model.hpp"
 #include "core/nav_state.hpp"
 #include "core/so3.hpp"
+#include "core/standstill.hpp"
 #include "io/bag/bag_reader.hpp"
 #include "io/codec/ros1.hpp"
 #include "io/codec/sensor_conversions.hpp"
+#include "io/msg/odometry.hpp"
 #include "io/rosbag2/ros1_reader.hpp"
 
 namespace frlio {
@@ -179,6 +183,65 @@ TEST(RealImu, ArdroneGyroIntegrationFollowsTheSensorsHeadingInFlight) {
   // accelerometer (their reported rates fall well short of the gyro's), so they are no reference
   // for gyro integration and are only printed.
   EXPECT_LT(median_abs(d, 2), 0.25 * median_abs(w.reference_rad, 2));
+}
+
+// The standstill latch on a real IMU: the Xsens robot stands for about 1.2 s, then drives off.
+// Static init accepts its first second; the latch, fed 0.1 s means as the estimator feeds it one
+// scan interval at a time, must let go no later than the first wheel-odometry sample that moves
+// (0.02 m/s or 0.02 rad/s). That is the direction that matters in flight: holding a moving
+// vehicle still. Measured: released by the specific force at the first interval (1.05-1.15 s,
+// 0.35 m/s² off init's), 0.07 s before the 10 Hz wheel odometry reports the motion. The other
+// direction (no release while truly at rest) is EstimatorSim.StandstillHoldEndsAtTheFirstMotion.
+TEST(RealImu, XsensStandstillEndsWhenTheRobotDrivesOff) {
+  READ_REAL_IMU(imu, "robot_localization/test1_xsens_stereo_2014.bag", "/xsens/imu_data");
+  ASSERT_GT(imu.samples.size(), 10000u);
+  const int64_t t0_ns = imu.samples.front().t_ns;
+  const auto seconds = [t0_ns](int64_t t_ns) { return 1e-9 * double(t_ns - t0_ns); };
+
+  double wheels_move_s = -1.0;
+  auto bag = io::open_bag(imu_path);
+  bag->set_topic_filter({"/wheel_odometry"});
+  io::BagMessageView view;
+  io::msg::Odometry odom;
+  while (wheels_move_s < 0.0 && bag->next(view)) {
+    if (!io::codec::decode_ros1(view.data, odom).ok()) continue;
+    const auto& v = odom.twist.twist;
+    if (std::hypot(v.linear.x, v.linear.y) > 0.02 || std::abs(v.angular.z) > 0.02) {
+      wheels_move_s = seconds(int64_t(odom.header.stamp.sec) * 1'000'000'000 +
+                              int64_t(odom.header.stamp.nanosec));
+    }
+  }
+  ASSERT_GT(wheels_move_s, 1.0);  // the recording starts with the robot at rest
+
+  std::size_t k = 0;
+  while (k < imu.samples.size() && seconds(imu.samples[k].t_ns) < 1.05) ++k;  // >= 1 s, 100 samples
+  const core::InitParams init;  // the defaults: 1 s window, motion check on 0.1 s means
+  const core::InitResult r = core::static_init(
+      std::span<const core::ImuSample>(imu.samples.data(), k), init, core::ExtrinsicParams{});
+  ASSERT_EQ(r.outcome, core::InitOutcome::kOk);
+  core::StandstillParams hold;
+  hold.enabled = true;
+  core::StandstillLatch latch(hold);
+  latch.arm(r.normaliser.to_m_s2(r.stats.mean_acc_raw), r.stats.mean_gyro_rad_s,
+            Eigen::Vector3d::Zero());
+  double released_s = -1.0;
+  for (double end_s = 1.15; latch.holding() && k < imu.samples.size(); end_s += 0.1) {
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (; k < imu.samples.size() && seconds(imu.samples[k].t_ns) < end_s; ++k, ++n) {
+      acc += r.normaliser.to_m_s2(imu.samples[k].acc_raw);
+      gyro += imu.samples[k].gyro_rad_s;
+    }
+    if (n == 0) continue;
+    latch.observe_interval(acc / n, gyro / n);
+    if (!latch.holding()) released_s = end_s;
+  }
+  std::printf(
+      "xsens: wheels move at %.2f s, standstill released at %.2f s (%s)\n", wheels_move_s,
+      released_s,
+      latch.state() == core::StandstillState::kReleasedAcceleration ? "acceleration" : "rotation");
+  ASSERT_GT(released_s, 0.0);
+  EXPECT_LE(released_s, wheels_move_s + 0.1);
 }
 
 }  // namespace
