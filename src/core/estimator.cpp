@@ -130,6 +130,7 @@ struct Estimator::Impl {
   int64_t last_imu_t_ns = 0;
   EstimatorCounters counters;
   StandstillLatch standstill{params.init.standstill};
+  bool standstill_retired = false;  // the vehicle moved before a reset: never hold again
   // The mean IMU input of the interval the last propagation covered (the standstill test).
   Eigen::Vector3d interval_acc_sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d interval_gyro_sum = Eigen::Vector3d::Zero();
@@ -211,7 +212,9 @@ void Estimator::Impl::try_init(const LidarScan& scan, ScanResult& out) {
   initialised = true;
   normaliser = r.normaliser;
   x = r.state;
-  standstill.arm(normaliser.to_m_s2(r.stats.mean_acc_raw), r.stats.mean_gyro_rad_s, x.p_w_i);
+  if (!standstill_retired) {
+    standstill.arm(normaliser.to_m_s2(r.stats.mean_acc_raw), r.stats.mean_gyro_rad_s, x.p_w_i);
+  }
   P = initial_covariance(params.initial_cov);
   imu.erase(imu.begin(), imu.begin() + static_cast<std::ptrdiff_t>(n - 1));  // keep the head
   out.status = ScanStatus::kInitialised;
@@ -499,7 +502,9 @@ std::size_t Estimator::map_size() const {
 
 void Estimator::reset() {
   const EstimatorParams p = impl_->params;
+  const bool moved = impl_->standstill_retired || impl_->standstill.released();
   impl_ = std::make_unique<Impl>(p);
+  impl_->standstill_retired = moved;
 }
 
 }  // namespace frlio::core

@@ -115,7 +115,8 @@ class Estimator {
   /// Points currently in the local map (world frame).
   [[nodiscard]] std::vector<Eigen::Vector3f> map_points() const;
   [[nodiscard]] std::size_t map_size() const;
-  /// Back to the freshly constructed state (map, IMU buffer and init cleared).
+  /// Back to the freshly constructed state (map, IMU buffer and init cleared), except that once
+  /// the vehicle has moved the standstill hold is not armed again (it may be in the air).
   void reset();
 
  private:

@@ -11,7 +11,8 @@
 // specific force departs from init's by more than a threshold (a multirotor must tilt, and so
 // turn, to accelerate sideways; a take-off changes the thrust), when the corrected position has
 // left init's by more than a distance (motion the IMU test missed), or at an IMU gap. It never
-// comes back in flight, where a false zero velocity would be dangerous.
+// comes back in flight, where a false zero velocity would be dangerous: not even after an
+// estimator reset (an IMU clock jump) once the vehicle has moved, since it may be in the air.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,6 +50,10 @@ class StandstillLatch {
   void observe_position(const Eigen::Vector3d& p_w);
 
   [[nodiscard]] bool holding() const { return state_ == StandstillState::kHolding; }
+  /// The hold was armed and has ended: the vehicle has moved since init.
+  [[nodiscard]] bool released() const {
+    return state_ != StandstillState::kOff && state_ != StandstillState::kHolding;
+  }
   [[nodiscard]] StandstillState state() const { return state_; }
   [[nodiscard]] const StandstillParams& params() const { return params_; }
 

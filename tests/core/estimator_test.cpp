@@ -247,6 +247,50 @@ TEST(Estimator, DataConditionsAreStatusesAndEstimatorRecovers) {
   EXPECT_EQ(e.map_size(), 0u);
 }
 
+// The standstill hold on the synthetic room: held while the vehicle stands, ended within 2.5 scans
+// of the first motion, and not armed again by a reset once the vehicle has moved (an IMU clock jump
+// in flight), while a fresh estimator on the same still data holds.
+TEST(Estimator, StandstillHoldEndsAtMotionAndAResetAfterMotionDoesNotArmIt) {
+  EstimatorParams p = room_params();
+  p.init.standstill.enabled = true;
+  test::SyntheticConfig cfg;
+  const Stream moving_later = make_stream(test::wobble_trajectory(2.5), 4.0, cfg);
+  Estimator e(p);
+  Feeder f{moving_later};
+  ScanResult r;
+  int held = 0;
+  int64_t last_held_ns = 0;
+  while (f.step(e, r)) {
+    if (!r.standstill) continue;
+    ++held;
+    last_held_ns = r.state.t_ns;
+    EXPECT_LT(r.state.v_w.norm(), 0.01);
+  }
+  EXPECT_GE(held, 8);  // init at 1 s, motion at 2.5 s
+  EXPECT_LT(last_held_ns, cfg.t0_ns + 2'750'000'000);
+  EXPECT_EQ(r.status, ScanStatus::kOk);
+
+  test::SyntheticConfig later = cfg;
+  later.t0_ns = cfg.t0_ns + 10'000'000'000;
+  const Stream still = make_stream(test::wobble_trajectory(100.0), 3.0, later);
+  const auto held_scans = [&still](Estimator& est) {
+    Feeder g{still};
+    ScanResult s;
+    int n = 0;
+    bool initialised = false;
+    while (g.step(est, s)) {
+      n += s.standstill;
+      initialised |= s.status == ScanStatus::kInitialised;
+    }
+    EXPECT_TRUE(initialised);
+    return n;
+  };
+  e.reset();
+  EXPECT_EQ(held_scans(e), 0);
+  Estimator fresh(p);
+  EXPECT_GE(held_scans(fresh), 8);
+}
+
 TEST(Estimator, InvalidParamsThrowNamingTheKey) {
   EstimatorParams p;
   p.cube_side_length_m = 100.0;
