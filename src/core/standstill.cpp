@@ -48,8 +48,7 @@ void fuse_zero_velocity(NavState& x, StateMatrix& P, double sigma_m_s) {
   const Eigen::Matrix<double, kStateDim, 3> K = llt.solve(P.middleRows<3>(kIdxV)).transpose();
   const StateVector dx = K * (-x.v_w);
   const NavState x_prior = x;
-  x = boxplus(x_prior, dx);
-  x.t_ns = x_prior.t_ns;
+  x = boxplus(x_prior, dx);  // keeps t_ns
   const StateMatrix P_post = P - K * P.middleRows<3>(kIdxV);
   // The posterior is the error's covariance at the prior; re-expressed at the new state as the
   // iterated update does (the rotation and gravity blocks move with the correction).

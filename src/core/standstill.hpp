@@ -55,7 +55,6 @@ class StandstillLatch {
     return state_ != StandstillState::kOff && state_ != StandstillState::kHolding;
   }
   [[nodiscard]] StandstillState state() const { return state_; }
-  [[nodiscard]] const StandstillParams& params() const { return params_; }
 
  private:
   StandstillParams params_;
