@@ -44,6 +44,7 @@ void fuse_zero_velocity(NavState& x, StateMatrix& P, double sigma_m_s) {
   const Eigen::Matrix3d S =
       P.block<3, 3>(kIdxV, kIdxV) + sigma_m_s * sigma_m_s * Eigen::Matrix3d::Identity();
   const Eigen::LLT<Eigen::Matrix3d> llt(S);
+  if (!S.allFinite() || !x.v_w.allFinite() || llt.info() != Eigen::Success) return;
   // K = P Hᵀ S⁻¹ with H selecting v: P's velocity columns times S⁻¹ (S symmetric).
   const Eigen::Matrix<double, kStateDim, 3> K = llt.solve(P.middleRows<3>(kIdxV)).transpose();
   const StateVector dx = K * (-x.v_w);

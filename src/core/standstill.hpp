@@ -66,6 +66,7 @@ class StandstillLatch {
 
 /// Kalman update with the measurement v_w = 0 (σ per axis): linear in the error state, so one
 /// step is exact. The position, and everything else correlated with the velocity, moves with it.
+/// A non-finite velocity or velocity covariance leaves x and P unchanged.
 void fuse_zero_velocity(NavState& x, StateMatrix& P, double sigma_m_s);
 
 }  // namespace frlio::core

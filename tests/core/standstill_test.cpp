@@ -115,5 +115,22 @@ TEST(ZeroVelocityUpdate, TightMeasurementZeroesTheVelocity) {
   EXPECT_DOUBLE_EQ(P(kIdxP, kIdxP), 1.0);  // uncorrelated: untouched
 }
 
+TEST(ZeroVelocityUpdate, NonFiniteInputChangesNothing) {
+  NavState x;
+  x.v_w = Eigen::Vector3d(0.1, 0.0, 0.0);
+  StateMatrix P = StateMatrix::Identity();
+  P(kIdxV, kIdxV) = std::numeric_limits<double>::quiet_NaN();
+  const StateMatrix P0 = P;
+  fuse_zero_velocity(x, P, 0.01);
+  EXPECT_EQ(x.v_w, Eigen::Vector3d(0.1, 0.0, 0.0));
+  EXPECT_TRUE(std::isnan(P(kIdxV, kIdxV)));
+  EXPECT_EQ(P(kIdxP, kIdxP), P0(kIdxP, kIdxP));
+  NavState y;
+  y.v_w = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  StateMatrix Q = StateMatrix::Identity();
+  fuse_zero_velocity(y, Q, 0.01);
+  EXPECT_TRUE(Q.isIdentity(0.0));
+}
+
 }  // namespace
 }  // namespace frlio::core
