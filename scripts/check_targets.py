@@ -111,8 +111,14 @@ def collect(results):
         raise MissingReport(f"{p_drop}: no valid dropout window")
     drift = field(drops[0], "drift_m")
     reconv = field(drops[0], "reconverge_s")
+    # Counted in scan corrections: the second scan after the return ends 0.2 s after it, so its
+    # correction reaches the output only after 0.2 s plus the processing time.
+    scans = drops[0].get("reconverge_corrections")
+    if scans is None:
+        raise MissingReport(f"{p_drop}: no re-convergence scan count (odometry.csv not given?)")
     row("#6 drift across the 1.5 s dropout <= 0.15 m", drift, abs(drift) <= 0.15, " m")
-    row("#6 back within 2 scans (0.2 s) after LiDAR returns", reconv, reconv <= 0.2, " s")
+    row("#6 back within 2 scans after LiDAR returns", f"{scans} scan corrections ({reconv:.3f} s)",
+        scans <= 2)
     return rows
 
 

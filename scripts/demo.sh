@@ -71,6 +71,7 @@ log "evaluating"
   --gt "$gt" --gt-vel "$gt_vel" --out "$out/eval" | tee "$out/eval.txt"
 "$frlio" eval --est "$out/baseline_dropout/odometry.tum" --label baseline \
   --est "$out/ready_dropout/odometry.tum" --label flight-ready \
+  --est-vel "$out/baseline_dropout/odometry.csv" --est-vel "$out/ready_dropout/odometry.csv" \
   --gt "$gt" --dropout "${dropout_start}:${dropout_end}" --out "$out/eval_dropout" | tee "$out/eval_dropout.txt"
 
 log "vibration study: the same flight at the paper's vibration level (${paper_vibration} m/s² per rotor harmonic)"

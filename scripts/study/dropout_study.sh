@@ -23,13 +23,15 @@ run() {
   "$frlio" replay "$dir/flight" --flight --quiet --no-cloud "${config_args[@]}" --out "$dir/replay" \
     > /dev/null
   "$frlio" eval --est "$dir/replay/odometry.tum" --label flight-ready \
-    --gt "$dir/flight/ground_truth_imu.tum" --dropout "$start:$end" --out "$dir/eval" \
+    --est-vel "$dir/replay/odometry.csv" --gt "$dir/flight/ground_truth_imu.tum" --dropout "$start:$end" --out "$dir/eval" \
     > "$dir/eval.txt"
-  local drift reconverge
+  local drift reconverge scans
   drift="$(grep 'Dropout 1 drift' "$dir/eval.txt" | awk -F'|' '{gsub(/ /, "", $3); print $3}')"
-  reconverge="$(grep 'Dropout 1 re-convergence' "$dir/eval.txt" |
+  reconverge="$(grep 'Dropout 1 re-convergence (s)' "$dir/eval.txt" |
     awk -F'|' '{gsub(/ /, "", $3); print $3}')"
-  echo "seed $seed, dropout at $start s: drift $drift m, re-convergence $reconverge s"
+  scans="$(grep 'Dropout 1 re-convergence (scan' "$dir/eval.txt" |
+    awk -F'|' '{gsub(/ /, "", $3); print $3}')"
+  echo "seed $seed, dropout at $start s: drift $drift m, re-convergence $reconverge s, $scans scans"
 }
 
 for start in 15 20 25 30 35 40 45; do run 1 "$start"; done

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -18,6 +19,27 @@ const PoseSample* held(std::span<const PoseSample> est, int64_t t) {
   return it == est.begin() ? nullptr : &*(it - 1);
 }
 
+// Distinct anchor stamps > `after_ns` among the outputs stamped up to `until_ns`; nullopt when the
+// corrections do not reach `until_ns`. Stamps from CSV text carry ~0.3 µs of rounding at epoch
+// 2023, hence the tolerances (outputs and scans are ms apart).
+std::optional<int> corrections_since(std::span<const CorrectionSample> corrections,
+                                     int64_t after_ns, int64_t until_ns) {
+  constexpr int64_t kStampTolerance_ns = 10'000;
+  const auto last =
+      std::upper_bound(corrections.begin(), corrections.end(), until_ns + kStampTolerance_ns,
+                       [](int64_t t, const CorrectionSample& c) { return t < c.t_ns; });
+  if (last == corrections.begin() || (last - 1)->t_ns < until_ns - kStampTolerance_ns)
+    return std::nullopt;
+  int count = 0;
+  std::optional<int64_t> previous;
+  for (auto it = corrections.begin(); it != last; ++it) {
+    if (it->anchor_t_ns <= after_ns + kStampTolerance_ns) continue;
+    if (!previous || std::llabs(it->anchor_t_ns - *previous) > kStampTolerance_ns) ++count;
+    previous = it->anchor_t_ns;
+  }
+  return count;
+}
+
 }  // namespace
 
 void DropoutOptions::validate() const {
@@ -29,7 +51,8 @@ void DropoutOptions::validate() const {
 }
 
 DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
-                              std::span<const PoseSample> gt, const DropoutOptions& options) {
+                              std::span<const PoseSample> gt, const DropoutOptions& options,
+                              std::span<const CorrectionSample> corrections) {
   options.validate();
   DropoutResult out;
   out.window = options.window;
@@ -99,6 +122,7 @@ DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
     const auto err = own_error(*it);
     if (err && *err <= options.reconverge_factor * out.pre_level_m) {
       out.reconverge_s = static_cast<double>(it->t_ns - end) * 1e-9;
+      out.reconverge_corrections = corrections_since(corrections, end, it->t_ns);
       break;
     }
   }

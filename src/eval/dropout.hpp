@@ -35,13 +35,20 @@ struct DropoutResult {
   double pre_level_m = 0;              ///< RMS |e| at own stamps over the pre-window
   std::optional<double> reconverge_s;  ///< first own stamp ≥ end with |e| ≤ factor·pre_level,
                                        ///< minus end
+  /// Corrections (scan updates) after the return that the re-converged output stands on: the
+  /// distinct anchor stamps > end up to its anchor. 0 = back before any new scan. Empty without
+  /// the outputs' correction ages. A scan's correction cannot reach the output before the scan
+  /// has ended and been processed, so "within 2 scans" is counted here, not as 0.2 s.
+  std::optional<int> reconverge_corrections;
   /// Held error trace around the window (gt stamps in [start − 2 s, end + 3 s]) for plots.
   std::vector<int64_t> t_ns;
   std::vector<double> error_m;
 };
 
 /// `est_aligned` sorted by time, in the ground-truth world frame (alignment applied).
+/// `corrections` (sorted by time, may be empty) give `reconverge_corrections`.
 DropoutResult analyze_dropout(std::span<const PoseSample> est_aligned,
-                              std::span<const PoseSample> gt, const DropoutOptions& options);
+                              std::span<const PoseSample> gt, const DropoutOptions& options,
+                              std::span<const CorrectionSample> corrections = {});
 
 }  // namespace frlio::eval

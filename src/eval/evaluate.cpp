@@ -1,6 +1,7 @@
 // The evaluation protocol: associate, align, then every metric (see evaluate.hpp, docs/eval.md).
 #include "eval/evaluate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -169,8 +170,11 @@ EvalReport evaluate(const GroundTruth& gt, std::span<const Estimate> estimates,
     }
     if (!est.receive_stamps_ns.empty())
       r.receive_intervals = compute_interval_stats(est.receive_stamps_ns);
+    std::vector<CorrectionSample> corrections = est.corrections;
+    std::stable_sort(corrections.begin(), corrections.end(),
+                     [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
     for (const DropoutOptions& d : config.dropouts) {
-      r.dropouts.push_back(analyze_dropout(r.aligned, gt.poses, d));
+      r.dropouts.push_back(analyze_dropout(r.aligned, gt.poses, d, corrections));
       if (!r.dropouts.back().problem.empty()) {
         r.warnings.push_back("dropout [" + seconds(d.window.start_ns) + ", " +
                              seconds(d.window.end_ns) + "]: " + r.dropouts.back().problem);

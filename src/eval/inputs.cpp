@@ -162,11 +162,19 @@ void load_estimate_velocity_csv(const std::string& path, Estimate& est) {
       vector_columns(table, {{"vx_raw", "vy_raw", "vz_raw"}, {"vx_b_raw", "vy_b_raw", "vz_b_raw"}});
   const auto recv = time_column(table, path, {"recv_t", "recv_t_s", "wall_t", "wall_t_s"},
                                 {"recv_t_ns", "wall_t_ns"});
+  const auto age = table.find("correction_age_s");
   est.velocity.clear();
   est.velocity_raw.clear();
+  est.corrections.clear();
   for (size_t r = 0; r < table.rows(); ++r) {
     est.velocity.push_back({(*t)[r], row_vector(table, *v, r)});
     if (raw) est.velocity_raw.push_back({(*t)[r], row_vector(table, *raw, r)});
+    if (age) {
+      const double age_s = table.data[*age][r];
+      // A non-finite age (no correction yet) names no anchor.
+      if (std::isfinite(age_s))
+        est.corrections.push_back({(*t)[r], (*t)[r] - std::llround(age_s * 1e9)});
+    }
   }
   if (recv) est.receive_stamps_ns = *recv;
 }

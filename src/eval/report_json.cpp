@@ -235,6 +235,9 @@ std::string to_json(const EvalReport& report) {
       j.field("pre_level_m", d.pre_level_m);
       j.key("reconverge_s");
       d.reconverge_s ? j.value(*d.reconverge_s) : j.null();
+      j.key("reconverge_corrections");
+      d.reconverge_corrections ? j.value(static_cast<int64_t>(*d.reconverge_corrections))
+                               : j.null();
       j.end_object();
     }
     j.end_array();

@@ -119,6 +119,12 @@ std::string to_markdown(const EvalReport& report) {
       return r.dropouts[k].reconverge_s ? num(*r.dropouts[k].reconverge_s, 2)
                                         : std::string("never");
     });
+    row(name + " re-convergence (scan corrections)", [k](const auto& r) {
+      const auto& d = r.dropouts[k];
+      if (!d.reconverge_s) return std::string("never");
+      return d.reconverge_corrections ? std::to_string(*d.reconverge_corrections)
+                                      : std::string("– (no correction ages)");
+    });
   }
   row("Poses / associated",
       [](const auto& r) { return std::to_string(r.poses) + " / " + std::to_string(r.associated); });

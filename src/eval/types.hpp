@@ -32,13 +32,21 @@ struct TrueVelocitySample {
   Eigen::Vector3d v_w = Eigen::Vector3d::Zero();
 };
 
+/// Which correction an output was propagated from: the anchor's stamp (output stamp minus the
+/// correction age the output reports).
+struct CorrectionSample {
+  int64_t t_ns = 0;         ///< the output's stamp
+  int64_t anchor_t_ns = 0;  ///< the stamp of the IESKF-corrected state it stands on
+};
+
 /// One estimator output to evaluate.
 struct Estimate {
   std::string label;
-  std::vector<PoseSample> poses;             ///< increasing t_ns
-  std::vector<VelocitySample> velocity;      ///< published (filtered) body velocity; may be empty
-  std::vector<VelocitySample> velocity_raw;  ///< unfiltered body velocity; may be empty
-  std::vector<int64_t> header_stamps_ns;     ///< message stamps in arrival order (empty: poses)
+  std::vector<PoseSample> poses;              ///< increasing t_ns
+  std::vector<VelocitySample> velocity;       ///< published (filtered) body velocity; may be empty
+  std::vector<VelocitySample> velocity_raw;   ///< unfiltered body velocity; may be empty
+  std::vector<CorrectionSample> corrections;  ///< per output, from `correction_age_s`; may be empty
+  std::vector<int64_t> header_stamps_ns;      ///< message stamps in arrival order (empty: poses)
   std::vector<int64_t> receive_stamps_ns;  ///< receive / wall times in arrival order; may be empty
   std::vector<std::string> warnings;       ///< problems met while loading (kept in the report)
 };

@@ -79,6 +79,44 @@ TEST(Dropout, ReconvergenceOfALowRateOutputIsJudgedAtItsOwnStamps) {
   EXPECT_NEAR(*r.reconverge_s, 1.0, 1e-6);  // the first 1 cm output after the window: 4.0 s
 }
 
+TEST(Dropout, ReconvergenceCountsTheScanCorrectionsTheOutputStandsOn) {
+  // gt static. A 200 Hz output propagated from 10 Hz scan corrections that reach it 7 ms after the
+  // scan's end; dropout [5, 6.5] s: no correction newer than 5.0 until the scan ending at 6.6 s.
+  // The error is 1 cm, 6 cm while IMU-only, 3 cm on the first correction after the return and 1 cm
+  // from the second: back (≤ 2 cm) at the output 6.71 s, standing on 2 corrections.
+  std::vector<PoseSample> gt, est;
+  std::vector<CorrectionSample> corrections;
+  for (int k = 0; k <= 1000; ++k) gt.push_back(pose(k * 0.01, {0, 0, 0}));
+  for (int k = 0; k <= 2000; ++k) {
+    const int64_t t = ns(k * 0.005);
+    int64_t anchor = ns(std::floor((k * 0.005 - 0.007) * 10 + 1e-9) / 10);
+    if (anchor > ns(5.0) && anchor < ns(6.6)) anchor = ns(5.0);
+    double off = 0.01;
+    if (anchor == ns(5.0) && t > ns(5.0)) off = 0.06;
+    if (anchor == ns(6.6)) off = 0.03;
+    est.push_back({t, {off, 0, 0}, Eigen::Quaterniond::Identity()});
+    corrections.push_back({t, anchor});
+  }
+  DropoutOptions options;
+  options.window = {ns(5.0), ns(6.5)};
+  const DropoutResult r = analyze_dropout(est, gt, options, corrections);
+  ASSERT_TRUE(r.reconverge_s);
+  EXPECT_NEAR(*r.reconverge_s, 0.21, 1e-9);
+  ASSERT_TRUE(r.reconverge_corrections);
+  EXPECT_EQ(*r.reconverge_corrections, 2);
+  // Without the correction ages the count is unknown, not guessed.
+  EXPECT_FALSE(analyze_dropout(est, gt, options).reconverge_corrections);
+  // Corrections that stop before the re-converged output: unknown as well.
+  const std::vector<CorrectionSample> short_list(corrections.begin(), corrections.begin() + 1300);
+  EXPECT_FALSE(analyze_dropout(est, gt, options, short_list).reconverge_corrections);
+  // An output that never left the bar is back on the pre-dropout correction: 0 new ones.
+  options.reconverge_factor = 10;
+  const DropoutResult at_once = analyze_dropout(est, gt, options, corrections);
+  ASSERT_TRUE(at_once.reconverge_corrections);
+  EXPECT_EQ(*at_once.reconverge_corrections, 0);
+  EXPECT_NEAR(*at_once.reconverge_s, 0.0, 1e-9);
+}
+
 TEST(Dropout, NoEstimateBeforeTheWindowIsReportedNotThrown) {
   const std::vector<PoseSample> gt = {pose(0, {0, 0, 0}), pose(10, {0, 0, 0})};
   const std::vector<PoseSample> est = {pose(8, {0, 0, 0})};

@@ -58,6 +58,18 @@ TEST_F(InputsTest, EstimateVelocityCsvWithRawAndReceiveTimes) {
   ASSERT_EQ(est.velocity_raw.size(), 1u);
   EXPECT_EQ(est.velocity_raw[0].v_b, Eigen::Vector3d(4, 5, 6));
   EXPECT_EQ(est.receive_stamps_ns, (std::vector<int64_t>{2'000'100'000}));
+  EXPECT_TRUE(est.corrections.empty());  // no correction_age_s column
+}
+
+TEST_F(InputsTest, CorrectionAgesNameTheAnchorEachOutputStandsOn) {
+  const std::string tum = write("est.tum", "2 0 0 0 0 0 0 1\n2.005 0 0 0 0 0 0 1\n");
+  const std::string csv = write("odometry.csv",
+                                "t_ns,vx,vy,vz,correction_age_s\n"
+                                "2000000000,0,0,0,0.1\n2005000000,0,0,0,nan\n");
+  const Estimate est = load_estimate({tum, "", "", csv});
+  ASSERT_EQ(est.corrections.size(), 1u);  // a non-finite age names no anchor
+  EXPECT_EQ(est.corrections[0].t_ns, 2'000'000'000);
+  EXPECT_EQ(est.corrections[0].anchor_t_ns, 1'900'000'000);
 }
 
 TEST_F(InputsTest, MissingColumnsNameTheFileAndColumns) {

@@ -36,7 +36,9 @@ def run_report(p99_us=30.0, sigma_us=200.0, missed=0):
 
 def good_reports():
     dropout = eval_estimate("flight-ready", 0.019, 0.009)
-    dropout["dropouts"] = [{"valid": True, "drift_m": -0.003, "reconverge_s": 0.01}]
+    # Two corrections after the return, the second one reaching the output 10 ms after its scan.
+    dropout["dropouts"] = [{"valid": True, "drift_m": -0.003, "reconverge_s": 0.21,
+                            "reconverge_corrections": 2}]
     return {
         "eval/report.json": {
             "estimates": [
@@ -91,7 +93,8 @@ class CheckTargets(unittest.TestCase):
             r["eval_dropout/report.json"]["estimates"][1]["dropouts"][0]["drift_m"] = -0.2
 
         def set_reconv(r):
-            r["eval_dropout/report.json"]["estimates"][1]["dropouts"][0]["reconverge_s"] = 0.5
+            r["eval_dropout/report.json"]["estimates"][1]["dropouts"][0].update(
+                reconverge_s=0.31, reconverge_corrections=3)
 
         def set_gap(r):
             r["eval_dropout/report.json"]["estimates"][1]["header_intervals"]["max_ms"] = 40.0
@@ -140,6 +143,14 @@ class CheckTargets(unittest.TestCase):
         self.assertEqual(rc, 1)
         self.assertIn("ready_dropout", err)
         self.assertIn("missing", err)
+
+    def test_a_dropout_without_the_scan_count_is_an_error(self):
+        reports = good_reports()
+        reports["eval_dropout/report.json"]["estimates"][1]["dropouts"][0][
+            "reconverge_corrections"] = None
+        rc, _, err = run(reports)
+        self.assertEqual(rc, 1)
+        self.assertIn("scan count", err)
 
     def test_corrupt_and_non_finite_reports_are_errors(self):
         reports = good_reports()
