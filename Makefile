@@ -15,9 +15,11 @@ configure: setup
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The default suite: everything except tests labelled `slow` (soaks, long fuzzing).
+# The default suite: everything except tests labelled `slow` (soaks, long fuzzing), then the
+# runtime and flight tests under ThreadSanitizer (`make tsan`: about 4 min from a clean clone).
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE slow
+	$(MAKE) --no-print-directory tsan
 
 # Slow suites, runnable by name: `make test-slow` or `ctest -R <name>` in build/.
 test-slow: build
