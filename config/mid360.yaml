@@ -60,6 +60,10 @@ mapping:
   # onto the plane lies in a voxel that already holds the surface: 2 cm range noise otherwise keeps
   # filling the voxels beside each wall (the map grows and its surfaces thicken; FAST-LIO does so).
   skip_represented_surface: true
+  # A map voxel keeps its first point (FAST-LIO replaces it by any later point nearer the voxel
+  # centre, which writes the pose error of the moment into the map): 76 arena flights meet both
+  # #5 targets with it (73 without), docs/RESULTS.md session 11.
+  map_keep_first_point: true
   # Degeneracy flag (status degraded): the surfaces facing the least constrained direction
   # (within 60°) give less than this sum of (n·axis)², about that many points squarely facing it.
   # Measured: corridor axis max 1.7, closed arena min 2.2 (the arena's z is weak: Mid-360 FoV).

@@ -84,6 +84,7 @@ void add_stage(ScanResult& out, double ScanTimings::*field, const Stamp& a, cons
 map::IkdTreeParams tree_params(const EstimatorParams& p) {
   map::IkdTreeParams t;
   t.downsample_voxel_m = static_cast<float>(p.filter_size_map_m);
+  t.downsample_keeps_existing = p.map_keep_first_point;
   return t;
 }
 

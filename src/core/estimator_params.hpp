@@ -102,6 +102,11 @@ struct EstimatorParams {
   /// Map insertion skips points that only repeat a mapped surface
   /// (map::InsertionCase::kSkipSurface). false: FAST-LIO, whose map keeps growing with noise.
   bool skip_represented_surface = false;
+  /// A map voxel keeps the first point inserted into it (map::IkdTreeParams::
+  /// downsample_keeps_existing). false: FAST-LIO, whose on-tree downsampling replaces it by any
+  /// later point nearer the voxel centre, so the map keeps taking on the pose error of the moment
+  /// along a weakly observed axis (docs/estimator.md, "Map voxels keep their first point").
+  bool map_keep_first_point = false;
   double max_neighbor_sq_dist_m2 = 5.0;  ///< 5th neighbour farther: no plane
   double plane_threshold_m = 0.1;        ///< neighbour off the plane: no plane
   /// Weigh each point by its residual's variance: laser_point_cov × (1 + the fitted plane's own

@@ -956,6 +956,7 @@ struct IkdTree::Impl {
       insert_point(p);
       return true;
     }
+    if (params.downsample_keeps_existing) return false;
     const Eigen::Vector3d c = voxel.centre();
     std::size_t best = 0;
     double best_d2 = sq_dist_d(scratch[0], c);

@@ -22,6 +22,9 @@ struct IkdTreeParams {
   double delete_criterion = 0.5;    ///< rebuild when invalid/size exceeds this (α_del)
   double balance_criterion = 0.6;   ///< rebuild when a side holds more than this share (α_bal)
   float downsample_voxel_m = 0.5f;  ///< voxel side for add_points(..., downsample = true)
+  /// Downsampled insertion into a voxel that already holds a point keeps what is there (the
+  /// voxel's first point). false: ikd-Tree, where the point nearest the voxel centre wins.
+  bool downsample_keeps_existing = false;
   std::size_t min_rebuild_size = 10;
 
   /// Largest accepted min_rebuild_size: bounds the depth (and the recursion) of the tree.

@@ -166,6 +166,37 @@ TEST(IkdTree, DownsampleKeepsOnePointPerVoxelNearestTheCentre) {
   }
 }
 
+TEST(IkdTree, DownsampleKeepingExistingPointsNeverReplacesThem) {
+  // The same random batches with downsample_keeps_existing: every occupied voxel holds exactly
+  // the first point that fell into it, in insertion order (against a brute-force record).
+  IkdTreeParams params;
+  params.downsample_voxel_m = 0.5f;
+  params.downsample_keeps_existing = true;
+  IkdTree tree(params);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  std::map<std::array<std::int64_t, 3>, Eigen::Vector3f> first;
+  std::size_t inserted = 0;
+  for (int batch = 0; batch < 20; ++batch) {
+    std::vector<Eigen::Vector3f> pts(200);
+    for (auto& p : pts) p = {u(rng), u(rng), u(rng) * 0.25f};
+    inserted += tree.add_points(pts, true);
+    for (const auto& p : pts) first.emplace(testing::voxel_of(p, 0.5f), p);
+  }
+  EXPECT_EQ(inserted, first.size());  // a point counts as inserted only into an empty voxel
+  const auto kept = tree.flatten();
+  ASSERT_EQ(kept.size(), first.size());
+  for (const auto& p : kept) EXPECT_EQ(p, first.at(testing::voxel_of(p, 0.5f)));
+  // A point nearer the centre of an occupied voxel is dropped; the plain path still inserts.
+  const Eigen::Vector3f occupant = kept.front();
+  const auto v = testing::voxel_of(occupant, 0.5f);
+  const Eigen::Vector3f centre((v[0] + 0.5f) * 0.5f, (v[1] + 0.5f) * 0.5f, (v[2] + 0.5f) * 0.5f);
+  EXPECT_EQ(tree.add_points(std::vector<Eigen::Vector3f>{centre}, true), 0u);
+  EXPECT_EQ(tree.size(), kept.size());
+  EXPECT_EQ(tree.add_points(std::vector<Eigen::Vector3f>{centre}, false), 1u);
+  EXPECT_EQ(tree.size(), kept.size() + 1);
+}
+
 TEST(IkdTree, DownsampleOnVoxelBoundariesAndNegativeCoordinates) {
   IkdTreeParams params;
   params.downsample_voxel_m = 0.1f;  // not exactly representable: the floor rule must agree

@@ -260,6 +260,7 @@ void read_mapping(SectionReader r, FrlioConfig& c) {
   r.get("surface_memory_cell", e.surface_memory_cell_m);
   r.get("point_budget_warmup", e.point_budget_warmup_s);
   r.get("skip_represented_surface", e.skip_represented_surface);
+  r.get("map_keep_first_point", e.map_keep_first_point);
   r.get("max_neighbor_sq_dist", e.max_neighbor_sq_dist_m2);
   r.get("plane_threshold", e.plane_threshold_m);
   r.get("plane_uncertainty", e.plane_uncertainty);
@@ -562,6 +563,7 @@ std::string to_yaml(const FrlioConfig& c) {
   w.kv("surface_memory_cell", number(e.surface_memory_cell_m), "m");
   w.kv("point_budget_warmup", number(e.point_budget_warmup_s), "s");
   w.kv("skip_represented_surface", boolean(e.skip_represented_surface));
+  w.kv("map_keep_first_point", boolean(e.map_keep_first_point));
   w.kv("max_neighbor_sq_dist", number(e.max_neighbor_sq_dist_m2), "m^2");
   w.kv("plane_threshold", number(e.plane_threshold_m), "m");
   w.kv("plane_uncertainty", boolean(e.plane_uncertainty));
