@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -38,6 +39,10 @@ double quantile(const std::vector<double>& sorted, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h")) {
+    std::puts("Usage: frlio_wakeup_probe [SECONDS (60)] [PERIOD_US (5000)] [SPIN_US (200)]");
+    return 0;
+  }
   const double seconds = arg(argc, argv, 1, 60);
   const auto period_us = static_cast<long long>(arg(argc, argv, 2, 5000));
   const auto spin_us = static_cast<long long>(arg(argc, argv, 3, 200));
