@@ -27,6 +27,10 @@ class InputsTest : public ::testing::Test {
     std::ofstream(path) << text;
     return path;
   }
+  // An estimate from a TUM file and its odometry CSV, both written from text.
+  Estimate load_with_csv(const std::string& tum_text, const std::string& csv_text) {
+    return load_estimate({write("est.tum", tum_text), "", "", write("odometry.csv", csv_text)});
+  }
   std::filesystem::path dir_;
 };
 
@@ -47,11 +51,9 @@ TEST_F(InputsTest, SimulatorGroundTruthFiles) {
 }
 
 TEST_F(InputsTest, EstimateVelocityCsvWithRawAndReceiveTimes) {
-  const std::string tum = write("est.tum", "2 0 0 0 0 0 0 1\n");
-  const std::string csv = write("odometry.csv",
-                                "t_ns,x,vx,vy,vz,vx_raw,vy_raw,vz_raw,recv_t_ns\n"
-                                "2000000000,0,1,2,3,4,5,6,2000100000\n");
-  const Estimate est = load_estimate({tum, "", "", csv});
+  const Estimate est = load_with_csv("2 0 0 0 0 0 0 1\n",
+                                     "t_ns,x,vx,vy,vz,vx_raw,vy_raw,vz_raw,recv_t_ns\n"
+                                     "2000000000,0,1,2,3,4,5,6,2000100000\n");
   EXPECT_EQ(est.label, "est");
   ASSERT_EQ(est.velocity.size(), 1u);
   EXPECT_EQ(est.velocity[0].v_b, Eigen::Vector3d(1, 2, 3));
@@ -62,11 +64,9 @@ TEST_F(InputsTest, EstimateVelocityCsvWithRawAndReceiveTimes) {
 }
 
 TEST_F(InputsTest, CorrectionAgesNameTheAnchorEachOutputStandsOn) {
-  const std::string tum = write("est.tum", "2 0 0 0 0 0 0 1\n2.005 0 0 0 0 0 0 1\n");
-  const std::string csv = write("odometry.csv",
-                                "t_ns,vx,vy,vz,correction_age_s\n"
-                                "2000000000,0,0,0,0.1\n2005000000,0,0,0,nan\n");
-  const Estimate est = load_estimate({tum, "", "", csv});
+  const Estimate est = load_with_csv("2 0 0 0 0 0 0 1\n2.005 0 0 0 0 0 0 1\n",
+                                     "t_ns,vx,vy,vz,correction_age_s\n"
+                                     "2000000000,0,0,0,0.1\n2005000000,0,0,0,nan\n");
   ASSERT_EQ(est.corrections.size(), 1u);  // a non-finite age names no anchor
   EXPECT_EQ(est.corrections[0].t_ns, 2'000'000'000);
   EXPECT_EQ(est.corrections[0].anchor_t_ns, 1'900'000'000);
