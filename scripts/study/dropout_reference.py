@@ -33,7 +33,6 @@ def main(outdir, removal_s):
             continue
         a, b = load_tum(run), load_tum(ref)
         # The dropout's times count from the first ground-truth pose (as `frlio eval --dropout`).
-        first = None
         gt = os.path.join(case, "flight", "ground_truth_imu.tum")
         with open(gt) as f:
             for line in f:
@@ -53,12 +52,17 @@ def main(outdir, removal_s):
         for dt in (0, 0.1, 0.2, 0.5, 1, 2, 3):
             d = diff(end_ms + round(dt * 1000))
             cols.append("%6.2f" % (100 * d) if d is not None else "%6s" % "-")
+        # First stamp from which the difference stays under 5 mm for 0.5 s (one pass).
         settled = None
-        stamps = sorted(k for k in a if k >= end_ms and k in b)
-        for i, k in enumerate(stamps):
-            window = [s for s in stamps[i:] if s <= k + 500]
-            if window and window[-1] >= k + 490 and all(diff(s) < 0.005 for s in window):
-                settled = (k - end_ms) / 1000
+        run_start = None
+        for k in sorted(k for k in a if k >= end_ms and k in b):
+            if diff(k) >= 0.005:
+                run_start = None
+                continue
+            if run_start is None:
+                run_start = k
+            if k - run_start >= 500:
+                settled = (run_start - end_ms) / 1000
                 break
         print("%-18s %s   %s" % (name, " ".join(cols),
                                  "%.2f s" % settled if settled is not None else "not within the run"))
