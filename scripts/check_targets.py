@@ -83,7 +83,14 @@ def collect(results):
         row(f"#6 IMU->publish p99 <= 100 us, {name}", p99, p99 <= 100.0, " us")
     for name, rep in (("flight", run), ("dropout flight", run_drop)):
         sigma = field(rep, "publish_interval", "stddev_us") / 1000.0
-        row(f"#6 wall-interval sigma <= 0.3 ms, {name}", sigma, sigma <= 0.3, " ms")
+        text = f"{sigma:.3g} ms"
+        # Beside it, where the spread comes from: the same samples' arrival intervals (the
+        # source's timing) and what the runtime adds to them. Context only; the target is σ.
+        if "arrival_interval" in rep and "interval_added_stddev_us" in rep:
+            source = field(rep, "arrival_interval", "stddev_us") / 1000.0
+            added = field(rep, "interval_added_stddev_us") / 1000.0
+            text += f" (arrivals {source:.3g} ms, added by the runtime {added:.2g} ms)"
+        row(f"#6 wall-interval sigma <= 0.3 ms, {name}", text, sigma <= 0.3)
 
     ate = 100 * field(ready, "ate", "translation", "rmse_m")
     rpe = 100 * field(ready, "rpe", 0, "translation", "rmse_m")

@@ -50,6 +50,7 @@ FlightRuntime::FlightRuntime(const pipeline::PipelineParams& pipeline_params,
   imu_wait_blocked_.reserve(1 << 14);
   imu_sink_.reserve(1 << 16);
   publish_interval_.reserve(1 << 16);
+  arrival_interval_.reserve(1 << 16);
 }
 
 FlightRuntime::~FlightRuntime() {
@@ -224,8 +225,16 @@ void FlightRuntime::imu_loop() {
       imu_processing_.record_ns(now - taken_wall_ns);
       imu_propagate_.record_ns(propagated_ns - propagate_start_ns);
       imu_sink_.record_ns(now - propagated_ns);
-      if (last_publish_wall_ns_ != 0) publish_interval_.record_ns(now - last_publish_wall_ns_);
+      if (last_publish_wall_ns_ != 0) {
+        const int64_t publish_interval_ns = now - last_publish_wall_ns_;
+        const int64_t arrival_interval_ns = item->arrival_wall_ns - last_published_arrival_ns_;
+        publish_interval_.record_ns(publish_interval_ns);
+        arrival_interval_.record_ns(arrival_interval_ns);
+        interval_added_us_.add(1e-3 *
+                               static_cast<double>(publish_interval_ns - arrival_interval_ns));
+      }
       last_publish_wall_ns_ = now;
+      last_published_arrival_ns_ = item->arrival_wall_ns;
       ++outputs_;
       std::lock_guard<std::mutex> lock(latest_mutex_);
       latest_pose_ = PathPose{out->t_ns, out->p_w_i, out->q_w_i};
@@ -325,6 +334,9 @@ RunReport FlightRuntime::report() const {
   r.imu_thread_usage = imu_thread_usage_;
   r.anchors_while_waiting = anchors_while_waiting_;
   r.publish_interval = publish_interval_.summary();
+  r.arrival_interval = arrival_interval_.summary();
+  r.interval_added_mean_us = interval_added_us_.mean();
+  r.interval_added_stddev_us = interval_added_us_.stddev();
   r.anchor_handover = anchor_handover_.summary();
   r.scan_total = scan_total_.summary();
   r.propagator = propagator_.counters();

@@ -19,6 +19,7 @@
 #include "runtime/output_sink.hpp"
 #include "runtime/path_builder.hpp"
 #include "runtime/run_report.hpp"
+#include "runtime/running_moments.hpp"
 #include "runtime/runtime_params.hpp"
 #include "runtime/scan_outputs.hpp"
 
@@ -93,6 +94,10 @@ class FlightRuntime {
 
   // Measurements (each written by one thread, read after join).
   LatencyHistogram imu_to_publish_, publish_interval_, anchor_handover_, scan_total_;
+  // Between the same consecutive published samples: their arrival interval (the source's timing)
+  // and, in µs, the publish interval minus it (the spread the runtime adds; signed).
+  LatencyHistogram arrival_interval_;
+  RunningMoments interval_added_us_;
   LatencyHistogram imu_wait_, imu_processing_;  // arrival → taken, taken → published
   // Stages: applying a new anchor (each time one is taken, on a sample's path or between samples),
   // propagate + filter (ForwardPropagator::on_imu), sink (OutputSink::on_odometry).
@@ -101,6 +106,7 @@ class FlightRuntime {
   bool taken_by_polling_ = false;                        // IMU thread: how next_imu() got it
   ThreadUsage imu_thread_usage_;  // the IMU thread's page faults and context switches
   int64_t last_publish_wall_ns_ = 0;
+  int64_t last_published_arrival_ns_ = 0;  // IMU thread: arrival stamp of the last output
   int64_t last_arrival_wall_ns_ = 0;  // IMU thread: arrival-period estimate for the poll window
   double arrival_period_ns_ = 0;
   int64_t scheduled_arrival_ns_ = 0;  // where the last sample should have arrived

@@ -99,6 +99,17 @@ std::string to_markdown(const RunReport& r) {
     os << latency_row("    stage: propagate + filter", r.imu_propagate);
     os << latency_row("    stage: sink (record / publish)", r.imu_sink);
     os << latency_row("wall inter-publish interval", r.publish_interval);
+    if (r.arrival_interval.count > 0) {
+      os << latency_row("  the same samples' inter-arrival interval (the source's timing)",
+                        r.arrival_interval);
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    "|   publish − arrival interval (what the runtime adds) | %llu | %.1f | %.1f | "
+                    "– | – | – | – |\n",
+                    static_cast<unsigned long long>(r.arrival_interval.count),
+                    r.interval_added_mean_us, r.interval_added_stddev_us);
+      os << buf;
+    }
     os << latency_row("anchor hand-over", r.anchor_handover);
   }
   os << latency_row("scan processing", r.scan_total);
@@ -142,6 +153,9 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"imu_thread_involuntary_switches\": " << r.imu_thread_usage.involuntary_switches
      << ",\n  \"imu_thread_cpu_s\": " << r.imu_thread_usage.cpu_s
      << ",\n  \"publish_interval\": " << latency_json(r.publish_interval)
+     << ",\n  \"arrival_interval\": " << latency_json(r.arrival_interval)
+     << ",\n  \"interval_added_mean_us\": " << r.interval_added_mean_us
+     << ",\n  \"interval_added_stddev_us\": " << r.interval_added_stddev_us
      << ",\n  \"anchor_handover\": " << latency_json(r.anchor_handover)
      << ",\n  \"scan_total\": " << latency_json(r.scan_total) << "\n}\n";
   return os.str();

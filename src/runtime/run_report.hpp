@@ -41,8 +41,13 @@ struct RunReport {
   LatencySummary imu_sink;          ///< processing stage: OutputSink::on_odometry (record/publish)
   ThreadUsage imu_thread_usage;     ///< of the IMU thread over the run (threaded runs)
   LatencySummary publish_interval;  ///< wall time between consecutive publishes
-  LatencySummary anchor_handover;   ///< mapping thread publish → IMU thread take
-  LatencySummary scan_total;        ///< per-scan processing (preprocess + estimator)
+  /// IMU-rate threaded runs, over the same pairs of consecutive outputs: the wall time between
+  /// their samples' arrivals (the source's own timing, e.g. a late bag player), and the mean and
+  /// σ of (publish interval − arrival interval), the part of the spread the runtime adds.
+  LatencySummary arrival_interval;
+  double interval_added_mean_us = 0, interval_added_stddev_us = 0;
+  LatencySummary anchor_handover;  ///< mapping thread publish → IMU thread take
+  LatencySummary scan_total;       ///< per-scan processing (preprocess + estimator)
   flight::PropagatorCounters propagator;
   uint32_t resets = 0;  ///< the propagator's reset counter at the end (discontinuities published)
   pipeline::PipelineStats pipeline;

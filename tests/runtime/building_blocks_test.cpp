@@ -9,6 +9,7 @@
 #include <optional>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,7 @@
 #include "runtime/path_builder.hpp"
 #include "runtime/realtime_threads.hpp"
 #include "runtime/run_report.hpp"
+#include "runtime/running_moments.hpp"
 
 namespace frlio::runtime {
 namespace {
@@ -265,6 +267,31 @@ TEST(LatencyHistogram, BeyondTheKeptSamplesPercentilesComeFromBinsWithin08Percen
   for (uint64_t c : b) total += c;
   EXPECT_EQ(total, 200000u);
   EXPECT_NE(to_string(s).find("(binned)"), std::string::npos);
+}
+
+TEST(RunningMoments, MatchesTwoPassMeanAndStddevOnALargeOffsetSignedStream) {
+  // A large mean against a small spread, and negative values: where a naive Σx² loses digits.
+  RunningMoments m;
+  EXPECT_EQ(m.stddev(), 0.0);
+  std::vector<double> xs;
+  for (int k = 0; k < 10000; ++k) {
+    const double x = 5e6 + 3.0 * std::sin(0.37 * k) - (k % 7 == 0 ? 11.0 : 0.0);
+    xs.push_back(k % 2 == 0 ? x : -x + 1e7);
+  }
+  for (double x : xs) m.add(x);
+  double mean = 0;
+  for (double x : xs) mean += x;
+  mean /= static_cast<double>(xs.size());
+  double var = 0;
+  for (double x : xs) var += (x - mean) * (x - mean);
+  var /= static_cast<double>(xs.size());
+  EXPECT_EQ(m.count(), xs.size());
+  EXPECT_NEAR(m.mean(), mean, 1e-6);
+  EXPECT_NEAR(m.stddev(), std::sqrt(var), 1e-9 * std::sqrt(var) + 1e-9);
+  RunningMoments signed_only;
+  for (double x : {-2.0, -1.0, 0.0, 1.0, 2.0}) signed_only.add(x);
+  EXPECT_DOUBLE_EQ(signed_only.mean(), 0.0);
+  EXPECT_DOUBLE_EQ(signed_only.stddev(), std::sqrt(2.0));
 }
 
 TEST(PathBuilder, ThrottlesToRateAndBoundsLength) {

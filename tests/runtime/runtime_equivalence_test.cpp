@@ -3,6 +3,7 @@
 // output per scan with zero twist.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -138,6 +139,28 @@ TEST(Runtime, ThreadedEqualsDeterministicCorrectedStates) {
   }
   for (int64_t a : det_rec.arrival_wall_ns) ASSERT_EQ(a, 0);
   EXPECT_EQ(r.imu_to_publish.count, r.outputs);
+
+  // The arrival intervals of consecutive outputs, recomputed from the stamps the sink was given.
+  ASSERT_GT(thr_rec.arrival_wall_ns.size(), 2u);
+  double sum_us = 0, sum_sq_us2 = 0;
+  const std::size_t n = thr_rec.arrival_wall_ns.size() - 1;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const double d_us =
+        1e-3 * static_cast<double>(thr_rec.arrival_wall_ns[k] - thr_rec.arrival_wall_ns[k - 1]);
+    sum_us += d_us;
+    sum_sq_us2 += d_us * d_us;
+  }
+  const double mean_us = sum_us / static_cast<double>(n);
+  const double sigma_us =
+      std::sqrt(std::max(0.0, sum_sq_us2 / static_cast<double>(n) - mean_us * mean_us));
+  EXPECT_EQ(r.arrival_interval.count, n);
+  EXPECT_EQ(r.publish_interval.count, n);
+  EXPECT_NEAR(r.arrival_interval.mean_us, mean_us, 1e-6 * std::max(1.0, mean_us));
+  EXPECT_NEAR(r.arrival_interval.stddev_us, sigma_us, 1e-3 + 1e-6 * sigma_us);
+  // Means add up: mean(publish − arrival) = mean(publish) − mean(arrival).
+  EXPECT_NEAR(r.interval_added_mean_us, r.publish_interval.mean_us - r.arrival_interval.mean_us,
+              1e-3);
+  EXPECT_GE(r.interval_added_stddev_us, 0.0);
 }
 
 TEST(Runtime, BlockedImuThreadIsWokenToApplyAnchorsBetweenSamples) {

@@ -136,6 +136,17 @@ class CheckTargets(unittest.TestCase):
                 self.assertIn("14 of 15 targets met", out)
                 self.assertEqual(out.count("**short**"), 1)
 
+    def test_sigma_row_names_the_arrivals_and_the_added_spread_when_reported(self):
+        reports = good_reports()
+        reports["ready/run_report.json"].update(
+            publish_interval={"stddev_us": 339.4}, arrival_interval={"stddev_us": 339.1},
+            interval_added_stddev_us=6.2)
+        rc, out, _ = run(reports)
+        self.assertEqual(rc, 1)  # the context does not change the verdict: 0.339 ms is short
+        line = next(l for l in out.splitlines() if "sigma <= 0.3 ms, flight |" in l)
+        self.assertIn("0.339 ms (arrivals 0.339 ms, added by the runtime 0.0062 ms)", line)
+        self.assertIn("**short**", line)
+
     def test_missing_report_is_an_error_naming_it(self):
         reports = good_reports()
         del reports["ready_dropout/run_report.json"]
