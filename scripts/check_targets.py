@@ -89,7 +89,14 @@ def collect(results):
         if "arrival_interval" in rep and "interval_added_stddev_us" in rep:
             source = field(rep, "arrival_interval", "stddev_us") / 1000.0
             added = field(rep, "interval_added_stddev_us") / 1000.0
-            text += f" (arrivals {source:.3g} ms, added by the runtime {added:.2g} ms)"
+            text += f" (arrivals {source:.3g} ms"
+            schedule = rep.get("source_schedule_interval_stddev_us", -1)
+            wakeups = rep.get("source_wakeup_added_stddev_us", -1)
+            if isinstance(schedule, (int, float)) and isinstance(wakeups, (int, float)) \
+                    and schedule >= 0 and wakeups >= 0:
+                text += (f": the bag's schedule {schedule / 1000:.2g}, the player's wake-ups "
+                         f"{wakeups / 1000:.2g}")
+            text += f"; added by the runtime {added:.2g} ms)"
         row(f"#6 wall-interval sigma <= 0.3 ms, {name}", text, sigma <= 0.3)
 
     ate = 100 * field(ready, "ate", "translation", "rmse_m")

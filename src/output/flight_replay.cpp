@@ -76,6 +76,8 @@ runtime::RunReport run_flight_replay(const FlightReplayOptions& options) {
     const runtime::PlayerStats player = runtime::play_bag(source, rt, player_options);
     rt.stop();
     report = rt.report();
+    report.source_schedule_interval_stddev_us = player.imu_schedule_interval_stddev_us;
+    report.source_wakeup_added_stddev_us = player.imu_wakeup_added_stddev_us;
     char note[200];
     std::snprintf(note, sizeof(note),
                   "player%s: %lld messages, %.1f %% pushed > 50 µs late, max %.2f ms late; ",

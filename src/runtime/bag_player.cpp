@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "runtime/realtime_threads.hpp"
+#include "runtime/running_moments.hpp"
 #include "runtime/runtime_params.hpp"
 
 namespace frlio::runtime {
@@ -154,6 +155,8 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
   const ScopedCpuPin pin(options.cpu);
   const auto spin_tail = std::chrono::nanoseconds(std::max<int64_t>(0, options.spin_tail_ns));
   int64_t late = 0;
+  RunningMoments schedule_us, wakeup_added_us;  // IMU messages, see PlayerStats
+  int64_t previous_imu_due_ns = 0, previous_imu_pushed_ns = 0;
   PlayerStats stats;
   stats.fifo = fifo.active();
   if (options.fifo && !fifo.active())
@@ -181,12 +184,25 @@ PlayerStats play_bag(pipeline::BagSource& source, FlightRuntime& runtime,
     stats.max_lateness_ms = std::max(stats.max_lateness_ms, lateness_ms);
     if (lateness_ms > 0.05) ++late;
     if (msg.kind == pipeline::SourceMessage::Kind::kImu) {
-      runtime.push_imu(msg.imu, wall_now_ns());  // handed over now: the latency starts here
+      const int64_t pushed_ns = wall_now_ns();
+      runtime.push_imu(msg.imu, pushed_ns);  // handed over now: the latency starts here
+      const int64_t due_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(due.time_since_epoch()).count();
+      if (previous_imu_due_ns != 0) {
+        const int64_t scheduled_ns = due_ns - previous_imu_due_ns;
+        schedule_us.add(1e-3 * static_cast<double>(scheduled_ns));
+        wakeup_added_us.add(
+            1e-3 * static_cast<double>((pushed_ns - previous_imu_pushed_ns) - scheduled_ns));
+      }
+      previous_imu_due_ns = due_ns;
+      previous_imu_pushed_ns = pushed_ns;
     } else {
       runtime.push_lidar(std::move(msg.lidar));
     }
     ++stats.messages;
   }
+  stats.imu_schedule_interval_stddev_us = schedule_us.stddev();
+  stats.imu_wakeup_added_stddev_us = wakeup_added_us.stddev();
   stats.late_fraction = stats.messages > 0 ? static_cast<double>(late) / stats.messages : 0.0;
   stats.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin).count();

@@ -18,7 +18,12 @@ struct PlayerStats {
   double max_lateness_ms = 0;  ///< how far behind schedule a push happened (player load)
   double late_fraction = 0;    ///< share of messages pushed more than 50 µs after they were due
   bool fifo = false;           ///< ran under SCHED_FIFO
-  std::string notes;           ///< e.g. "player SCHED_FIFO not permitted"
+  /// Between consecutive IMU messages, µs: the σ of the intervals the bag schedules (its log
+  /// times / rate: the recorded transport jitter) and the σ of (push interval − scheduled
+  /// interval), the spread the player's wake-ups add (this machine's timing).
+  double imu_schedule_interval_stddev_us = 0;
+  double imu_wakeup_added_stddev_us = 0;
+  std::string notes;  ///< e.g. "player SCHED_FIFO not permitted"
 };
 
 struct PlayerOptions {

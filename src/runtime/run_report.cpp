@@ -110,6 +110,14 @@ std::string to_markdown(const RunReport& r) {
                     r.interval_added_mean_us, r.interval_added_stddev_us);
       os << buf;
     }
+    if (r.source_schedule_interval_stddev_us >= 0 && r.source_wakeup_added_stddev_us >= 0) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "|     of the arrivals: the bag's schedule / what the player's wake-ups add "
+                    "(σ only) | – | – | %.1f / %.1f | – | – | – | – |\n",
+                    r.source_schedule_interval_stddev_us, r.source_wakeup_added_stddev_us);
+      os << buf;
+    }
     os << latency_row("anchor hand-over", r.anchor_handover);
   }
   os << latency_row("scan processing", r.scan_total);
@@ -156,6 +164,8 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"arrival_interval\": " << latency_json(r.arrival_interval)
      << ",\n  \"interval_added_mean_us\": " << r.interval_added_mean_us
      << ",\n  \"interval_added_stddev_us\": " << r.interval_added_stddev_us
+     << ",\n  \"source_schedule_interval_stddev_us\": " << r.source_schedule_interval_stddev_us
+     << ",\n  \"source_wakeup_added_stddev_us\": " << r.source_wakeup_added_stddev_us
      << ",\n  \"anchor_handover\": " << latency_json(r.anchor_handover)
      << ",\n  \"scan_total\": " << latency_json(r.scan_total) << "\n}\n";
   return os.str();

@@ -46,6 +46,10 @@ struct RunReport {
   /// σ of (publish interval − arrival interval), the part of the spread the runtime adds.
   LatencySummary arrival_interval;
   double interval_added_mean_us = 0, interval_added_stddev_us = 0;
+  /// Replays through a bag player (PlayerStats), µs, −1 when not known: the σ of the IMU intervals
+  /// the bag schedules and the σ the player's wake-ups add to them; with the line above they
+  /// account for the publish-interval σ.
+  double source_schedule_interval_stddev_us = -1, source_wakeup_added_stddev_us = -1;
   LatencySummary anchor_handover;  ///< mapping thread publish → IMU thread take
   LatencySummary scan_total;       ///< per-scan processing (preprocess + estimator)
   flight::PropagatorCounters propagator;

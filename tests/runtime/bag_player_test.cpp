@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -61,7 +63,29 @@ TEST(BagPlayer, ReadAheadThreadKeepsTheProcessSchedulingAndEveryMessageArrives) 
   };
   const PlayerStats stats = play_bag(source, rt, options);
   rt.stop();
+
+  // The schedule's σ is the bag's own: recomputed here from the IMU log times.
+  pipeline::BagSource again(written.bag_dir, "/livox/lidar", "/livox/imu");
+  pipeline::SourceMessage msg;
+  std::vector<double> intervals_us;
+  int64_t previous_ns = 0;
+  while (again.next(msg)) {
+    if (msg.kind != pipeline::SourceMessage::Kind::kImu) continue;
+    if (previous_ns != 0)
+      intervals_us.push_back(1e-3 * static_cast<double>(msg.log_time_ns - previous_ns));
+    previous_ns = msg.log_time_ns;
+  }
   std::filesystem::remove_all(dir);
+  ASSERT_GT(intervals_us.size(), 100u);
+  double mean_us = 0, var_us2 = 0;
+  for (double d : intervals_us) mean_us += d;
+  mean_us /= static_cast<double>(intervals_us.size());
+  for (double d : intervals_us) var_us2 += (d - mean_us) * (d - mean_us);
+  var_us2 /= static_cast<double>(intervals_us.size());
+  EXPECT_GT(std::sqrt(var_us2), 1.0);  // the simulated transport jitter, not a constant period
+  EXPECT_NEAR(stats.imu_schedule_interval_stddev_us, std::sqrt(var_us2), 0.01);
+  EXPECT_TRUE(std::isfinite(stats.imu_wakeup_added_stddev_us));
+  EXPECT_GE(stats.imu_wakeup_added_stddev_us, 0.0);
 
   EXPECT_EQ(stats.messages, static_cast<int64_t>(written.imu_messages + written.lidar_messages));
   EXPECT_EQ(rt.report().imu_samples, written.imu_messages);

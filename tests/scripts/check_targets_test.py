@@ -144,8 +144,14 @@ class CheckTargets(unittest.TestCase):
         rc, out, _ = run(reports)
         self.assertEqual(rc, 1)  # the context does not change the verdict: 0.339 ms is short
         line = next(l for l in out.splitlines() if "sigma <= 0.3 ms, flight |" in l)
-        self.assertIn("0.339 ms (arrivals 0.339 ms, added by the runtime 0.0062 ms)", line)
+        self.assertIn("0.339 ms (arrivals 0.339 ms; added by the runtime 0.0062 ms)", line)
         self.assertIn("**short**", line)
+        reports["ready/run_report.json"].update(source_schedule_interval_stddev_us=81.7,
+                                                source_wakeup_added_stddev_us=329.0)
+        _, out, _ = run(reports)
+        line = next(l for l in out.splitlines() if "sigma <= 0.3 ms, flight |" in l)
+        self.assertIn("(arrivals 0.339 ms: the bag's schedule 0.082, the player's wake-ups 0.33; "
+                      "added by the runtime 0.0062 ms)", line)
 
     def test_missing_report_is_an_error_naming_it(self):
         reports = good_reports()
