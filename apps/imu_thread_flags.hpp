@@ -11,8 +11,9 @@
 
 namespace frlio::apps {
 
-/// Adds --imu-fifo / --no-imu-fifo, --imu-cpu and --imu-spin-us; `params` holds the defaults and
-/// must outlive parsing. `when` prefixes each help text (e.g. "With --realtime: ").
+/// Adds --imu-fifo / --no-imu-fifo, --imu-cpu, --imu-spin-us and --keep-cpu-awake; `params` holds
+/// the defaults and must outlive parsing. `when` prefixes each help text (e.g. "With --realtime:
+/// ").
 inline void add_imu_thread_flags(CLI::App* cmd, runtime::ImuThreadParams& params,
                                  const std::string& when) {
   cmd->add_flag("--imu-fifo,!--no-imu-fifo", params.fifo,
@@ -32,6 +33,12 @@ inline void add_imu_thread_flags(CLI::App* cmd, runtime::ImuThreadParams& params
              "of a core: 10 % at 500)")
       ->check(CLI::Range(0.0, 2000.0))
       ->default_str(std::to_string(params.spin_window_ns / 1000));
+  cmd->add_flag("--keep-cpu-awake,!--no-keep-cpu-awake", params.keep_cpu_awake,
+                when +
+                    "keep the IMU thread's CPU (--imu-cpu) from idling with a SCHED_IDLE spinner, "
+                    "so wake-ups there never wait for the CPU to leave idle (on a VM: ms); that "
+                    "CPU then never idles")
+      ->capture_default_str();
 }
 
 }  // namespace frlio::apps

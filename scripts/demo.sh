@@ -39,9 +39,15 @@ sync
 # reported in the run report) and blocks between samples; the bag player, which stands in for the
 # sensor's clock, runs under SCHED_FIFO below it on the same CPU (the last one), so a pushed sample
 # wakes the IMU thread without a cross-CPU wake-up. DEMO_IMU_SPIN_US > 0 polls around each
-# expected sample instead (the earlier default, 500).
+# expected sample instead (the earlier default, 500). That CPU is kept from idling (a SCHED_IDLE
+# spinner, --keep-cpu-awake): on this VM a sleeping thread's wake-up otherwise waits up to tens of
+# ms for the halted virtual CPU to run again, and the player's late pushes were most of the
+# wall-interval σ (docs/RESULTS.md, session 12). DEMO_KEEP_CPU_AWAKE=0 measures without it.
 imu_spin_us="${DEMO_IMU_SPIN_US:-0}"
-realtime=(--realtime --imu-fifo --player-fifo --imu-spin-us "$imu_spin_us" --quiet --no-cloud)
+keep_awake=--keep-cpu-awake
+[ "${DEMO_KEEP_CPU_AWAKE:-1}" = 0 ] && keep_awake=--no-keep-cpu-awake
+realtime=(--realtime --imu-fifo --player-fifo --imu-spin-us "$imu_spin_us" "$keep_awake" --quiet
+  --no-cloud)
 log "replaying: flight-ready (real time, threaded; ${duration} s each, one after the other)"
 "$frlio" replay "$out/flight" "${realtime[@]}" --out "$out/ready" > "$out/ready.log"
 "$frlio" replay "$out/flight_dropout" "${realtime[@]}" --out "$out/ready_dropout" > "$out/ready_dropout.log"

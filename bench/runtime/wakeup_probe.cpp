@@ -4,7 +4,11 @@
 // Whatever lateness it sees is the machine's (kernel, hypervisor), not fr-lio's, and it bounds
 // from below the wall-interval σ a consumer of these wake-ups can reach.
 //
-// Usage: frlio_wakeup_probe [SECONDS (60)] [PERIOD_US (5000)] [SPIN_US (200)]
+// With --keep-cpu-awake a runtime::CpuKeepAwake spinner (SCHED_IDLE) keeps that CPU from idling,
+// as `frlio replay --realtime --keep-cpu-awake` does for the IMU thread's CPU: the lateness that
+// remains is not the CPU's exit from idle (on a VM: the halted virtual CPU being run again).
+//
+// Usage: frlio_wakeup_probe [SECONDS (60)] [PERIOD_US (5000)] [SPIN_US (200)] [--keep-cpu-awake]
 #include <sys/prctl.h>
 
 #include <algorithm>
@@ -12,10 +16,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <string>
 #include <string_view>
 #include <thread>
 #include <vector>
 
+#include "runtime/cpu_keep_awake.hpp"
 #include "runtime/realtime_threads.hpp"
 
 namespace {
@@ -40,8 +47,15 @@ double quantile(const std::vector<double>& sorted, double q) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h")) {
-    std::puts("Usage: frlio_wakeup_probe [SECONDS (60)] [PERIOD_US (5000)] [SPIN_US (200)]");
+    std::puts(
+        "Usage: frlio_wakeup_probe [SECONDS (60)] [PERIOD_US (5000)] [SPIN_US (200)] "
+        "[--keep-cpu-awake]");
     return 0;
+  }
+  bool keep_awake = false;
+  if (argc > 1 && std::string_view(argv[argc - 1]) == "--keep-cpu-awake") {
+    keep_awake = true;
+    --argc;
   }
   const double seconds = arg(argc, argv, 1, 60);
   const auto period_us = static_cast<long long>(arg(argc, argv, 2, 5000));
@@ -50,9 +64,15 @@ int main(int argc, char** argv) {
   const bool pinned = frlio::runtime::pin_current_thread(cpu);
   const int fifo_rc = frlio::runtime::set_fifo(pthread_self(), frlio::runtime::fifo_priority(10));
   prctl(PR_SET_TIMERSLACK, 1000UL, 0, 0, 0);
-  std::printf("CPU %d %s, SCHED_FIFO %s, period %lld us, spin %lld us, %.0f s\n", cpu,
-              pinned ? "pinned" : "not pinned", fifo_rc == 0 ? "on" : "refused", period_us, spin_us,
-              seconds);
+  std::unique_ptr<frlio::runtime::CpuKeepAwake> awake;
+  if (keep_awake) awake = std::make_unique<frlio::runtime::CpuKeepAwake>(cpu);
+  std::printf(
+      "CPU %d %s, SCHED_FIFO %s, period %lld us, spin %lld us, %.0f s, CPU kept awake: %s\n", cpu,
+      pinned ? "pinned" : "not pinned", fifo_rc == 0 ? "on" : "refused", period_us, spin_us,
+      seconds,
+      !awake            ? "no"
+      : awake->active() ? "yes"
+                        : ("refused, " + awake->error()).c_str());
 
   using Clock = std::chrono::steady_clock;
   const auto n = static_cast<long long>(seconds * 1e6 / static_cast<double>(period_us));

@@ -60,6 +60,18 @@ FlightRuntime::~FlightRuntime() {
 void FlightRuntime::start() {
   if (running_.exchange(true)) return;
   start_wall_ns_ = wall_now_ns();
+  if (params_.imu_thread.keep_cpu_awake) {
+    if (params_.imu_thread.cpu < 0) {
+      notes_ += "keep_cpu_awake needs the IMU thread's CPU (imu_thread.cpu): not kept awake; ";
+    } else {
+      keep_awake_ = std::make_unique<CpuKeepAwake>(params_.imu_thread.cpu);
+      if (!keep_awake_->active()) {
+        notes_ += "CPU " + std::to_string(params_.imu_thread.cpu) + " not kept awake (" +
+                  keep_awake_->error() + "); ";
+        keep_awake_.reset();
+      }
+    }
+  }
   mapping_thread_ = std::thread([this] { mapping_loop(); });
   path_thread_ = std::thread([this] { path_loop(); });
   // Wait until the IMU thread has set its scheduling, so imu_thread_setup() is known on return.
@@ -83,6 +95,7 @@ std::string FlightRuntime::imu_thread_setup() const {
            ? ", polls from " + std::to_string(params_.imu_thread.spin_window_ns / 1000) +
                  " µs before each expected sample"
            : ", blocks between samples";
+  if (keep_awake_ || kept_awake_) s += ", its CPU kept awake (SCHED_IDLE spinner)";
   if (!notes_.empty()) s += " (" + notes_.substr(0, notes_.size() - 2) + ")";
   return s;
 }
@@ -103,6 +116,8 @@ void FlightRuntime::stop() {
   if (mapping_thread_.joinable()) mapping_thread_.join();
   running_.store(false);
   if (path_thread_.joinable()) path_thread_.join();
+  kept_awake_ = keep_awake_ != nullptr;
+  keep_awake_.reset();
   wall_s_ = (wall_now_ns() - start_wall_ns_) * 1e-9;
 }
 
@@ -347,6 +362,7 @@ RunReport FlightRuntime::report() const {
   r.imu_thread_pinned = pinned_;
   r.imu_thread_fifo = fifo_;
   r.imu_polled = polled_;
+  r.cpu_kept_awake = kept_awake_ || keep_awake_ != nullptr;
   r.notes = notes_;
   return r;
 }

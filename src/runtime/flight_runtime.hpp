@@ -15,6 +15,7 @@
 #include "pipeline/lio_pipeline.hpp"
 #include "runtime/anchor_exchange.hpp"
 #include "runtime/bounded_queue.hpp"
+#include "runtime/cpu_keep_awake.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/output_sink.hpp"
 #include "runtime/path_builder.hpp"
@@ -87,6 +88,7 @@ class FlightRuntime {
   std::atomic<bool> imu_done_{false};
   std::atomic<bool> running_{false};
   std::thread imu_thread_, mapping_thread_, path_thread_;
+  std::unique_ptr<CpuKeepAwake> keep_awake_;  // while running, with imu_thread.keep_cpu_awake
 
   std::mutex latest_mutex_;  // newest output for the path thread (a copy of 3 vectors)
   std::optional<PathPose> latest_pose_;
@@ -119,7 +121,7 @@ class FlightRuntime {
   uint64_t paths_ = 0;
   int64_t start_wall_ns_ = 0;
   double wall_s_ = 0;
-  bool pinned_ = false, fifo_ = false;
+  bool pinned_ = false, fifo_ = false, kept_awake_ = false;
   int fifo_priority_ = 0;
   std::string notes_;
   std::mutex baseline_mutex_;  // scan_rate mode: the mapping thread publishes odometry

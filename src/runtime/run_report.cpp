@@ -78,6 +78,8 @@ std::string to_markdown(const RunReport& r) {
     os << "| IMU thread: SCHED_FIFO / pinned / samples taken by polling | "
        << (r.imu_thread_fifo ? "yes" : "no") << " / " << (r.imu_thread_pinned ? "yes" : "no")
        << " / " << r.imu_polled << " |\n";
+    os << "| IMU thread's CPU kept awake (SCHED_IDLE spinner) | "
+       << (r.cpu_kept_awake ? "yes" : "no") << " |\n";
     const ThreadUsage& u = r.imu_thread_usage;
     os << "| IMU thread: page faults minor / major, context switches voluntary / involuntary | "
        << u.minor_faults << " / " << u.major_faults << ", " << u.voluntary_switches << " / "
@@ -144,6 +146,7 @@ std::string to_json(const RunReport& r) {
      << ",\n  \"resets\": " << r.resets
      << ",\n  \"imu_thread_fifo\": " << (r.imu_thread_fifo ? "true" : "false")
      << ",\n  \"imu_thread_pinned\": " << (r.imu_thread_pinned ? "true" : "false")
+     << ",\n  \"cpu_kept_awake\": " << (r.cpu_kept_awake ? "true" : "false")
      << ",\n  \"imu_polled\": " << r.imu_polled
      << ",\n  \"anchors_while_waiting\": " << r.anchors_while_waiting
      << ",\n  \"wall_s\": " << r.wall_s << ",\n  \"peak_rss_kb\": " << r.peak_rss_kb

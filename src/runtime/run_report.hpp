@@ -59,7 +59,8 @@ struct RunReport {
   long peak_rss_kb = 0;
   bool imu_thread_pinned = false;
   bool imu_thread_fifo = false;
-  uint64_t imu_polled = 0;  ///< IMU samples taken by polling (imu_thread.spin_window_ns > 0)
+  bool cpu_kept_awake = false;  ///< the IMU thread's CPU kept from idling (keep_cpu_awake)
+  uint64_t imu_polled = 0;      ///< IMU samples taken by polling (imu_thread.spin_window_ns > 0)
   /// Anchors applied between samples (when polling starts, or a blocked IMU thread is woken for
   /// one), off any sample's latency path.
   uint64_t anchors_while_waiting = 0;

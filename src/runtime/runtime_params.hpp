@@ -30,6 +30,11 @@ struct ImuThreadParams {
   /// scheduler; 50 µs median, ms at worst on a VM). CPU cost about window / period of one core
   /// when samples are on time (10 % at 500 µs and 200 Hz), more while they are late. 0 = block.
   int64_t spin_window_ns = 0;
+  /// With a CPU (cpu >= 0): keep that CPU from idling while the runtime runs (CpuKeepAwake: a
+  /// SCHED_IDLE spinner), so a wake-up of the IMU thread (or of the source sharing its CPU) never
+  /// waits for the CPU to leave idle: on a VM a halted virtual CPU can take ms to run again. The
+  /// CPU then never idles (power); other work loses nothing to the spinner.
+  bool keep_cpu_awake = false;
 };
 
 struct RuntimeParams {

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "runtime/anchor_exchange.hpp"
 #include "runtime/bounded_queue.hpp"
 #include "runtime/chunked_vector.hpp"
+#include "runtime/cpu_keep_awake.hpp"
 #include "runtime/flight_runtime.hpp"
 #include "runtime/latency_histogram.hpp"
 #include "runtime/path_builder.hpp"
@@ -191,6 +194,49 @@ TEST(FlightRuntime, PollingWaitTakesSamplesArrivingAtASteadyRate) {
   EXPECT_EQ(r.imu_queue_dropped, 0u);
   EXPECT_GT(r.imu_polled, 0u);  // load can make single samples late; most are polled
   EXPECT_LE(r.imu_polled, static_cast<uint64_t>(kSamples));
+}
+
+TEST(CpuKeepAwake, SpinsUnderSchedIdleOnItsCpuUntilDestroyed) {
+  const int cpu = last_allowed_cpu();
+  std::unique_ptr<CpuKeepAwake> awake = std::make_unique<CpuKeepAwake>(cpu);
+  ASSERT_TRUE(awake->active()) << awake->error();  // lowering to SCHED_IDLE needs no privilege
+  // SCHED_IDLE runs only when the CPU has nothing else; under a loaded test run that can take a
+  // while, so wait up to 5 s for the first spins.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (awake->spins() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_GT(awake->spins(), 0u);
+  awake.reset();  // joins: returns only once the spinner stopped
+  const CpuKeepAwake bad(CPU_SETSIZE + 5);
+  EXPECT_FALSE(bad.active());
+  EXPECT_NE(bad.error().find("cannot pin"), std::string::npos) << bad.error();
+}
+
+TEST(FlightRuntime, KeepCpuAwakeIsReportedAndNeedsTheImuThreadsCpu) {
+  struct NullSink : OutputSink {
+    void on_odometry(const flight::FlightOutput&, int64_t) override {}
+  } sink;
+  RuntimeParams params;
+  params.imu_thread.keep_cpu_awake = true;
+  params.imu_thread.cpu = last_allowed_cpu();
+  {
+    FlightRuntime rt(pipeline::PipelineParams{}, params, sink);
+    rt.start();
+    EXPECT_NE(rt.imu_thread_setup().find("kept awake"), std::string::npos) << rt.imu_thread_setup();
+    rt.stop();
+    const RunReport r = rt.report();
+    EXPECT_TRUE(r.cpu_kept_awake);
+    EXPECT_NE(to_json(r).find("\"cpu_kept_awake\": true"), std::string::npos);
+  }
+  params.imu_thread.cpu = -1;
+  FlightRuntime rt(pipeline::PipelineParams{}, params, sink);
+  rt.start();
+  rt.stop();
+  const RunReport r = rt.report();
+  EXPECT_FALSE(r.cpu_kept_awake);
+  EXPECT_NE(r.notes.find("keep_cpu_awake needs the IMU thread's CPU"), std::string::npos)
+      << r.notes;
 }
 
 TEST(LatencyHistogram, NearestRankPercentiles) {
