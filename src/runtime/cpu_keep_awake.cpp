@@ -9,18 +9,6 @@
 #include "runtime/realtime_threads.hpp"
 
 namespace frlio::runtime {
-namespace {
-
-inline void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#elif defined(__aarch64__)
-  asm volatile("yield");
-#endif
-}
-
-}  // namespace
-
 CpuKeepAwake::CpuKeepAwake(int cpu) {
   std::promise<void> placed;
   std::future<void> placed_done = placed.get_future();

@@ -14,13 +14,6 @@ namespace frlio::runtime {
 
 namespace {
 constexpr int64_t kLatePollFactor = 4;  // poll until 4 windows after a sample is due
-
-// Spin-wait hint: lets the sibling hyper-thread run and saves power while polling.
-inline void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
 }  // namespace
 
 int64_t wall_now_ns() {

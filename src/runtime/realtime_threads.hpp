@@ -26,6 +26,15 @@ namespace frlio::runtime {
 /// CAP_SYS_NICE).
 [[nodiscard]] int set_fifo(pthread_t thread, int priority);
 
+/// Spin-wait hint for busy loops: lets the sibling hyper-thread run and saves power.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 /// Pins the calling thread to `cpu` while in scope (cpu < 0: does nothing), restoring the
 /// thread's previous CPU set after.
 class ScopedCpuPin {
