@@ -8,6 +8,7 @@
 //   - node /odom write → a listener's receive (same process, Cyclone local delivery).
 //
 //   node_latency [--duration S] [--seed N] [--imu-spin-us W] [--imu-cpu N] [--no-imu-fifo]
+//                [--keep-cpu-awake]   (with --imu-cpu: that CPU kept from idling, docs/flight.md)
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -108,10 +109,12 @@ int main(int argc, char** argv) {
       node_options.imu_thread.cpu = std::atoi(argv[++k]);  // the node's IMU reader follows it
     } else if (!std::strcmp(argv[k], "--no-imu-fifo")) {
       node_options.imu_thread.fifo = false;
+    } else if (!std::strcmp(argv[k], "--keep-cpu-awake")) {
+      node_options.imu_thread.keep_cpu_awake = true;
     } else {
       std::fprintf(stderr,
                    "usage: node_latency [--duration S] [--seed N] [--imu-spin-us W] "
-                   "[--imu-cpu N] [--no-imu-fifo]\n");
+                   "[--imu-cpu N] [--no-imu-fifo] [--keep-cpu-awake]\n");
       return 2;
     }
   }
