@@ -64,6 +64,7 @@ void FlightRuntime::start() {
         keep_awake_.reset();
       }
     }
+    kept_awake_ = keep_awake_ != nullptr;
   }
   mapping_thread_ = std::thread([this] { mapping_loop(); });
   path_thread_ = std::thread([this] { path_loop(); });
@@ -88,7 +89,7 @@ std::string FlightRuntime::imu_thread_setup() const {
            ? ", polls from " + std::to_string(params_.imu_thread.spin_window_ns / 1000) +
                  " µs before each expected sample"
            : ", blocks between samples";
-  if (keep_awake_ || kept_awake_) s += ", its CPU kept awake (SCHED_IDLE spinner)";
+  if (kept_awake_) s += ", its CPU kept awake (SCHED_IDLE spinner)";
   if (!notes_.empty()) s += " (" + notes_.substr(0, notes_.size() - 2) + ")";
   return s;
 }
@@ -109,7 +110,6 @@ void FlightRuntime::stop() {
   if (mapping_thread_.joinable()) mapping_thread_.join();
   running_.store(false);
   if (path_thread_.joinable()) path_thread_.join();
-  kept_awake_ = keep_awake_ != nullptr;
   keep_awake_.reset();
   wall_s_ = (wall_now_ns() - start_wall_ns_) * 1e-9;
 }
@@ -355,7 +355,7 @@ RunReport FlightRuntime::report() const {
   r.imu_thread_pinned = pinned_;
   r.imu_thread_fifo = fifo_;
   r.imu_polled = polled_;
-  r.cpu_kept_awake = kept_awake_ || keep_awake_ != nullptr;
+  r.cpu_kept_awake = kept_awake_;
   r.notes = notes_;
   return r;
 }

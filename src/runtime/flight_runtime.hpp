@@ -121,7 +121,8 @@ class FlightRuntime {
   uint64_t paths_ = 0;
   int64_t start_wall_ns_ = 0;
   double wall_s_ = 0;
-  bool pinned_ = false, fifo_ = false, kept_awake_ = false;
+  bool pinned_ = false, fifo_ = false;
+  bool kept_awake_ = false;  // the CPU keep-awake ran (set in start(), before the threads)
   int fifo_priority_ = 0;
   std::string notes_;
   std::mutex baseline_mutex_;  // scan_rate mode: the mapping thread publishes odometry
