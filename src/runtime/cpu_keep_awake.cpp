@@ -9,6 +9,7 @@
 #include "runtime/realtime_threads.hpp"
 
 namespace frlio::runtime {
+
 CpuKeepAwake::CpuKeepAwake(int cpu) {
   std::promise<void> placed;
   std::future<void> placed_done = placed.get_future();
